@@ -1,0 +1,59 @@
+"""ComputePathToGoal: plan from the robot to the selected goal on the current map."""
+
+from __future__ import annotations
+
+import numpy as np
+from py_trees.common import Status
+
+from trees.base import MissionBehaviour
+from trees.context import Goal, MissionContext, merge_updates, path_length
+
+PLANNER_CONSUMER = "planner"
+
+
+class ComputePathToGoal(MissionBehaviour):
+    """Bring the planner up to date with the map, then plan to the goal on the blackboard.
+
+    SUCCESS with the path written; FAILURE when there is no goal or the planner returns an error
+    code (the error is written to ``plan_error`` and the goal is blacklisted so selection moves on).
+    """
+
+    def __init__(self, ctx: MissionContext, name: str = "ComputePathToGoal") -> None:
+        keys = ctx.keys
+        super().__init__(name, ctx, reads=(keys.goal,), writes=(keys.path, keys.plan_error))
+        ctx.map_updates.subscribe(PLANNER_CONSUMER)
+        self._built = False
+
+    def update(self) -> Status:
+        """Plan once per activation; this leaf never stays RUNNING."""
+        goal: Goal | None = self.read(self.ctx.keys.goal)
+        if goal is None:
+            self.feedback_message = "no goal to plan to"
+            return Status.FAILURE
+        self.sync_planner()
+        result = self.ctx.planner.plan(self.ctx.pose.xy, np.asarray(goal.xy, dtype=np.float64))
+        if not result.ok:
+            self.write(self.ctx.keys.plan_error, result)
+            self.clear(self.ctx.keys.path)
+            self.ctx.report_goal_failure(goal.xy, f"plan failed: {result.error}", immediate=True)
+            self.ctx.emit("plan_failed", goal=list(goal.xy), error=str(result.error), message=result.message)
+            self.feedback_message = f"{result.error}: {result.message}"
+            return Status.FAILURE
+        path = np.asarray(result.path, dtype=np.float64)
+        self.write(self.ctx.keys.path, path)
+        self.ctx.emit(
+            "path_planned", goal=list(goal.xy), length_m=round(path_length(path), 3), waypoints=len(path)
+        )
+        self.feedback_message = f"path {path_length(path):.1f} m, {len(path)} waypoints"
+        return Status.SUCCESS
+
+    def sync_planner(self) -> None:
+        """Feed the planner every map update since the last plan (a full build the first time)."""
+        pending = [update for update, _pose in self.ctx.map_updates.drain(PLANNER_CONSUMER)]
+        if not self._built:
+            self.ctx.planner.update(self.ctx.grid, None)
+            self._built = True
+            return
+        merged = merge_updates(pending)
+        if merged is not None and not merged.is_empty:
+            self.ctx.planner.update(self.ctx.grid, merged)

@@ -1,0 +1,87 @@
+"""IsPathClear: is the rest of the current path still free of newly mapped obstacles?"""
+
+from __future__ import annotations
+
+import numpy as np
+import numpy.typing as npt
+from py_trees.common import Status
+
+from memory.occupancy import OCCUPIED, OccupancyGrid
+from trees.base import MissionBehaviour
+from trees.context import Goal, MissionContext
+
+
+def resample_polyline(path: npt.NDArray[np.float64], step_m: float) -> npt.NDArray[np.float64]:
+    """Points along ``path`` ``(N, 2)`` every ``step_m`` metres, both ends included."""
+    if len(path) < 2:
+        return np.asarray(path, dtype=np.float64).reshape(-1, 2)
+    seg = np.diff(path, axis=0)
+    seg_len = np.linalg.norm(seg, axis=1)
+    cum = np.concatenate([[0.0], np.cumsum(seg_len)])
+    s = np.append(np.arange(0.0, cum[-1], step_m), cum[-1])
+    x = np.interp(s, cum, path[:, 0])
+    y = np.interp(s, cum, path[:, 1])
+    return np.stack([x, y], axis=1)
+
+
+def blocked_points(
+    grid: OccupancyGrid, points_xy: npt.NDArray[np.float64], clearance_m: float
+) -> npt.NDArray[np.bool_]:
+    """``(N,)`` True where the centre of an OCCUPIED cell lies within ``clearance_m`` of the point."""
+    points_xy = np.asarray(points_xy, dtype=np.float64).reshape(-1, 2)
+    r = int(np.ceil(clearance_m / grid.resolution)) + 1
+    dr, dc = np.mgrid[-r : r + 1, -r : r + 1]
+    offsets = np.stack([dr.ravel(), dc.ravel()], axis=1)
+    cells = grid.world_to_cell(points_xy)[:, None, :] + offsets[None, :, :]
+    near = np.linalg.norm(grid.cell_to_world(cells) - points_xy[:, None, :], axis=2) <= clearance_m
+    inside = grid.in_bounds(cells)
+    rows = np.clip(cells[..., 0], 0, grid.shape[0] - 1)
+    cols = np.clip(cells[..., 1], 0, grid.shape[1] - 1)
+    hit = (grid.state[rows, cols] == OCCUPIED) & inside & near
+    return np.asarray(hit.any(axis=1), dtype=bool)
+
+
+class IsPathClear(MissionBehaviour):
+    """SUCCESS while no obstacle mapped since planning lies on the path ahead; else FAILURE.
+
+    A failure counts against the goal (``MissionContext.report_goal_failure``): a goal whose
+    fresh path is blocked again and again gets blacklisted instead of being re-planned forever.
+
+    Args:
+        ctx: the mission context.
+        clearance_m: the free margin the path needs, metres (a little under the robot radius,
+            since the planner already kept the full radius when the path was made).
+        ignore_near_m: the part of the path within this distance of the robot is not checked
+            (the robot may stand inside the inflated margin it is leaving), metres.
+    """
+
+    def __init__(
+        self,
+        ctx: MissionContext,
+        clearance_m: float | None = None,
+        ignore_near_m: float = 0.5,
+        name: str = "IsPathClear",
+    ) -> None:
+        super().__init__(name, ctx, reads=(ctx.keys.path, ctx.keys.goal))
+        self.clearance_m = clearance_m if clearance_m is not None else max(0.0, ctx.robot_radius_m - 0.1)
+        self.ignore_near_m = ignore_near_m
+
+    def update(self) -> Status:
+        """Check the path ahead of the robot against the current grid."""
+        path = self.read(self.ctx.keys.path)
+        if path is None or len(path) == 0:
+            self.feedback_message = "no path"
+            return Status.FAILURE
+        points = resample_polyline(np.asarray(path, dtype=np.float64), self.ctx.grid.resolution)
+        far = np.linalg.norm(points - self.ctx.pose.xy, axis=1) > self.ignore_near_m
+        blocked = blocked_points(self.ctx.grid, points[far], self.clearance_m)
+        if blocked.any():
+            where = points[far][np.argmax(blocked)]
+            self.feedback_message = f"blocked at ({where[0]:.2f}, {where[1]:.2f})"
+            self.ctx.emit("path_blocked", at=[float(where[0]), float(where[1])])
+            goal: Goal | None = self.read(self.ctx.keys.goal)
+            if goal is not None:
+                self.ctx.report_goal_failure(goal.xy, "path blocked")
+            return Status.FAILURE
+        self.feedback_message = "clear"
+        return Status.SUCCESS
