@@ -197,3 +197,46 @@ def tick_and_advance(node: py_trees.behaviour.Behaviour, ctx: Any, dt: float = 0
     node.tick_once()
     ctx.clock.sleep(dt)
     return node.status
+
+
+class GridLidar:
+    """A fake 360° LiDAR that ray-marches a ground-truth occupancy array (for ``FakeRobot``).
+
+    Args:
+        truth: ``(H, W)`` bool, True where the world is solid; cell ``(r, c)`` as in
+            ``memory.occupancy`` (row along +y).
+        resolution: metres per cell.
+        origin: map-frame ``(x, y)`` of cell ``(0, 0)``'s lower-left corner, metres.
+        beams: number of beams over 360°.
+        max_range: metres.
+    """
+
+    def __init__(
+        self,
+        truth: npt.NDArray[np.bool_],
+        resolution: float,
+        origin: tuple[float, float] = (0.0, 0.0),
+        beams: int = 180,
+        max_range: float = 6.0,
+    ) -> None:
+        self.truth = truth
+        self.resolution = resolution
+        self.origin = origin
+        self.angles = np.linspace(-math.pi, math.pi, beams, endpoint=False)
+        self.max_range = max_range
+
+    def __call__(self, pose: Pose2D) -> LaserScan:
+        """The scan at ``pose``: range to the first solid cell along each beam, ``inf`` if none."""
+        steps = np.arange(0.0, self.max_range, self.resolution / 2.0)
+        world = self.angles + pose.yaw
+        xs = pose.x + np.cos(world)[:, None] * steps[None, :]
+        ys = pose.y + np.sin(world)[:, None] * steps[None, :]
+        cols = np.floor((xs - self.origin[0]) / self.resolution).astype(np.int64)
+        rows = np.floor((ys - self.origin[1]) / self.resolution).astype(np.int64)
+        h, w = self.truth.shape
+        inside = (rows >= 0) & (rows < h) & (cols >= 0) & (cols < w)
+        solid = np.zeros_like(inside)
+        solid[inside] = self.truth[rows[inside], cols[inside]]
+        first = np.where(solid.any(axis=1), solid.argmax(axis=1), -1)
+        ranges = np.where(first >= 0, steps[np.maximum(first, 0)], np.inf)
+        return LaserScan(angles=self.angles.copy(), ranges=ranges, max_range=self.max_range)

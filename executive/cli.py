@@ -1,0 +1,116 @@
+"""The ``vlnav`` command line (DESIGN.md): ``run``, ``tree`` and the commands added as they land.
+
+Errors in what the operator gave (an unknown scene, a bad file) are printed as one clear line and
+exit with status 2; a mission that ran but failed exits with status 1.
+"""
+
+from __future__ import annotations
+
+import argparse
+import logging
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+from executive.runner import EXPLORATION_METHODS, VIZ_MODES, SimRunConfig, run_in_simulation
+from sim.profiles import UnknownProfileError
+from sim.scenes import SceneError
+
+log = logging.getLogger("vlnav")
+
+
+def _add_run(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+    run = sub.add_parser("run", help="run one mission in the built-in simulator")
+    run.add_argument("--scene", required=True, help="built-in scene name or scene file path")
+    run.add_argument("--instruction", default="", help="the operator's instruction (exploration if empty)")
+    run.add_argument("--targets", default="", help="comma-separated ground-truth targets, for scoring")
+    run.add_argument("--robot", default="spot", choices=["spot", "rover"])
+    run.add_argument("--method", default="frontier", choices=list(EXPLORATION_METHODS))
+    run.add_argument("--reasoner", default="embedded", choices=["embedded"])
+    run.add_argument("--viz", default="terminal", choices=list(VIZ_MODES))
+    run.add_argument("--seed", type=int, default=0)
+    run.add_argument("--time-limit", type=float, default=600.0, help="mission deadline, simulated seconds")
+    run.add_argument("--out", type=Path, default=None, help="run folder (default runs/<timestamp>/)")
+    run.add_argument(
+        "--no-cameras", action="store_true", help="LiDAR only (faster; exploration needs no camera)"
+    )
+
+
+def _cmd_run(args: argparse.Namespace) -> int:
+    if args.instruction or args.targets:
+        print(
+            "vlnav run: instructions and targets need the task planner, which is not wired into "
+            "`vlnav run` yet; run without --instruction/--targets for an exploration mission",
+            file=sys.stderr,
+        )
+        return 2
+    config = SimRunConfig(
+        scene=args.scene,
+        method=args.method,
+        robot=args.robot,
+        seed=args.seed,
+        time_limit_s=args.time_limit,
+        viz=args.viz,
+        out=args.out,
+        cameras=not args.no_cameras,
+    )
+    output = run_in_simulation(config)
+    rec = output.record
+    print(
+        f"\n{rec.scene}: {output.result.outcome.value} in {rec.time_s:.1f} s simulated ({rec.wall_s:.1f} s wall) · "
+        f"explored {output.explored_area_m2:.1f} m² · coverage {100 * output.coverage:.1f} % of the reachable "
+        f"free space · path {rec.path_length_m:.1f} m"
+    )
+    print(f"run folder: {output.run_dir}")
+    return 0 if rec.success else 1
+
+
+def _add_tree(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+    tree = sub.add_parser("tree", help="draw the compiled mission tree")
+    tree.add_argument("--instruction", default="", help="the instruction (exploration tree if empty)")
+    tree.add_argument("--scene", default="apartment_1")
+    tree.add_argument("--out", type=Path, required=True, help="FILE.txt, FILE.dot, FILE.svg or FILE.png")
+
+
+def _cmd_tree(args: argparse.Namespace) -> int:
+    from executive.tree_drawing import draw_tree_file
+
+    draw_tree_file(args.scene, args.instruction, args.out)
+    print(f"wrote {args.out}")
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of ``vlnav``."""
+    parser = argparse.ArgumentParser(
+        prog="vlnav", description="behaviour-tree mission executive for VL navigation"
+    )
+    parser.add_argument("-v", "--verbose", action="store_true", help="debug logging")
+    sub = parser.add_subparsers(dest="command", required=True)
+    _add_run(sub)
+    _add_tree(sub)
+    return parser
+
+
+COMMANDS = {"run": _cmd_run, "tree": _cmd_tree}
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of the ``vlnav`` console script."""
+    args = build_parser().parse_args(argv)
+    logging.basicConfig(
+        level=logging.DEBUG if args.verbose else logging.WARNING,
+        format="%(asctime)s %(levelname)s %(name)s: %(message)s",
+    )
+    try:
+        return COMMANDS[args.command](args)
+    except (SceneError, UnknownProfileError, ValueError, FileNotFoundError) as exc:
+        print(f"vlnav {args.command}: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())
+
+
+__all__ = ["build_parser", "main"]
