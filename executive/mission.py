@@ -83,6 +83,7 @@ class MissionResult:
     overruns: int = 0
     error: str | None = None
     tick_ms: list[float] = field(default_factory=list, repr=False)
+    trajectory: list[tuple[float, float]] = field(default_factory=list, repr=False)
 
 
 class TickObserver(Protocol):
@@ -148,6 +149,7 @@ class MissionExecutive:
         travelled = 0.0
         last_xy: tuple[float, float] | None = None
         tick_ms: list[float] = []
+        trajectory: list[tuple[float, float]] = []
         overruns = 0
         outcome: MissionOutcome | None = None
         cause: str | None = None
@@ -167,6 +169,7 @@ class MissionExecutive:
                 if last_xy is not None:
                     travelled += math.hypot(pose.x - last_xy[0], pose.y - last_xy[1])
                 last_xy = (pose.x, pose.y)
+                trajectory.append(last_xy)
                 tree.tick()
                 ticks += 1
                 for observer in self._observers:
@@ -210,6 +213,7 @@ class MissionExecutive:
             overruns=overruns,
             error=error,
             tick_ms=tick_ms,
+            trajectory=trajectory,
         )
 
     def _observe(self, ctx: MissionContext) -> None:

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import cv2
 import numpy as np
 import numpy.typing as npt
 import py_trees
@@ -19,7 +20,7 @@ from py_trees.common import Status
 
 from memory.occupancy import OCCUPIED, UNKNOWN, OccupancyGrid
 from trees.context import Goal, MissionContext
-from trees.display import tree_text
+from trees.display import tree_layout, tree_text
 from trees.keys import peek
 
 STATUS_COLORS: dict[Status, tuple[int, int, int]] = {
@@ -46,24 +47,16 @@ def to_map_pixels(grid: OccupancyGrid, xy: npt.ArrayLike) -> npt.NDArray[np.floa
     return np.stack([u, v], axis=1)
 
 
-def tree_layout(root: py_trees.behaviour.Behaviour) -> dict[str, tuple[float, float]]:
-    """Positions for a top-down drawing of the tree: leaves spaced evenly, parents centred."""
-    positions: dict[str, tuple[float, float]] = {}
-    next_leaf = [0.0]
-
-    def place(node: py_trees.behaviour.Behaviour, depth: int) -> float:
-        children = list(node.children)
-        if not children:
-            x = next_leaf[0]
-            next_leaf[0] += 1.0
-        else:
-            xs = [place(child, depth + 1) for child in children]
-            x = (xs[0] + xs[-1]) / 2.0
-        positions[str(node.id)] = (x * 160.0, depth * 90.0)
-        return x
-
-    place(root, 0)
-    return positions
+def save_map_png(
+    grid: OccupancyGrid, trajectory: list[tuple[float, float]], path: Path, scale: int = 3
+) -> None:
+    """The final map with the robot's trajectory (blue) and start (green), as a PNG."""
+    img = np.repeat(np.repeat(grid_image(grid), scale, axis=0), scale, axis=1)
+    if trajectory:
+        px = (to_map_pixels(grid, trajectory) * scale).astype(np.int32)
+        cv2.polylines(img, [px.reshape(-1, 1, 2)], isClosed=False, color=(30, 90, 230), thickness=2)
+        cv2.circle(img, (int(px[0, 0]), int(px[0, 1])), 3 * scale, (40, 180, 70), thickness=-1)
+    cv2.imwrite(str(path), cv2.cvtColor(img, cv2.COLOR_RGB2BGR))
 
 
 class RerunRecorder:

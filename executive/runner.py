@@ -15,7 +15,7 @@ from pathlib import Path
 
 from executive.episode import EpisodeRecord, max_time_usage_ratio
 from executive.mission import MissionExecutive, MissionLimits, MissionOutcome, MissionResult, TickObserver
-from executive.recording import RerunRecorder
+from executive.recording import RerunRecorder, save_map_png
 from executive.run_folder import RunFolder, default_run_dir
 from executive.terminal_view import TerminalView
 from memory.occupancy import OccupancyGrid
@@ -129,6 +129,7 @@ def run_in_simulation(config: SimRunConfig) -> SimRunOutput:
         coverage = exploration_coverage(scene, grid, radius)
         record = _episode_record(config, scene, result, coverage, grid, radius, time.perf_counter() - wall0)
         record.write(folder.episode_path)
+        save_map_png(grid, result.trajectory, folder.path / "map.png")
     return SimRunOutput(record, result, run_dir, coverage, grid.explored_area_m2())
 
 

@@ -65,3 +65,75 @@ def tree_dot(root: py_trees.behaviour.Behaviour) -> str:
             lines.append(f'  "{node.id}" -> "{child.id}";')
     lines.append("}")
     return "\n".join(lines) + "\n"
+
+
+def tree_layout(root: py_trees.behaviour.Behaviour) -> dict[str, tuple[float, float]]:
+    """Positions for a top-down drawing of the tree: leaves spaced evenly, parents centred."""
+    positions: dict[str, tuple[float, float]] = {}
+    next_leaf = [0.0]
+
+    def place(node: py_trees.behaviour.Behaviour, depth: int) -> float:
+        children = list(node.children)
+        if not children:
+            x = next_leaf[0]
+            next_leaf[0] += 1.0
+        else:
+            xs = [place(child, depth + 1) for child in children]
+            x = (xs[0] + xs[-1]) / 2.0
+        positions[str(node.id)] = (x * 160.0, depth * 90.0)
+        return x
+
+    place(root, 0)
+    return positions
+
+
+STATUS_FILL: dict[Status, str] = {
+    Status.SUCCESS: "#9be7a5",
+    Status.FAILURE: "#f4a3a3",
+    Status.RUNNING: "#f7dd7c",
+    Status.INVALID: "#e6e6e6",
+}
+
+
+def draw_tree(root: py_trees.behaviour.Behaviour, path: str, show_status: bool = False) -> None:
+    """Draw the tree top-down into an image file (``.svg``, ``.png`` or ``.pdf``) with matplotlib.
+
+    Composites are drawn with their kind mark (``[→]`` sequence, ``[?]`` selector, ``[⇉]`` parallel,
+    ``[◇]`` decorator); with ``show_status`` nodes are filled by status.
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    positions = tree_layout(root)
+    nodes = list(root.iterate())
+    xs = [positions[str(n.id)][0] for n in nodes]
+    ys = [positions[str(n.id)][1] for n in nodes]
+    width = max(6.0, (max(xs) - min(xs)) / 160.0 * 1.9 + 2.5)
+    height = max(3.0, (max(ys) - min(ys)) / 90.0 * 1.1 + 1.5)
+    fig, ax = plt.subplots(figsize=(width, height))
+    for node in nodes:
+        x0, y0 = positions[str(node.id)]
+        for child in node.children:
+            x1, y1 = positions[str(child.id)]
+            ax.plot([x0, x1], [-y0, -y1], color="#555555", linewidth=1.0, zorder=1)
+    for node in nodes:
+        x, y = positions[str(node.id)]
+        kind = _KIND_MARKS[node_kind(node)]
+        label = f"{kind} {node.name}".strip()
+        fill = STATUS_FILL[node.status] if show_status else ("#dbe9ff" if kind else "#ffffff")
+        ax.text(
+            x,
+            -y,
+            label,
+            ha="center",
+            va="center",
+            fontsize=8,
+            zorder=2,
+            bbox={"boxstyle": "round,pad=0.35", "facecolor": fill, "edgecolor": "#333333"},
+        )
+    ax.set_axis_off()
+    ax.margins(0.08, 0.15)
+    fig.savefig(path, bbox_inches="tight")
+    plt.close(fig)

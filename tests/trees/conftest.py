@@ -51,4 +51,3 @@ def make_ctx() -> MakeCtx:
     for ctx in created:
         for key in ctx.keys.all():
             py_trees.blackboard.Blackboard.unset(key)
-

@@ -26,7 +26,9 @@ class _Echo(MissionBehaviour):
 def test_an_exception_in_a_leaf_carries_the_node_path(make_ctx) -> None:
     ctx = make_ctx()
     leaf = _Boom(ctx)
-    root = py_trees.composites.Sequence("Root", memory=False, children=[py_trees.composites.Sequence("Inner", memory=False, children=[leaf])])
+    root = py_trees.composites.Sequence(
+        "Root", memory=False, children=[py_trees.composites.Sequence("Inner", memory=False, children=[leaf])]
+    )
     with pytest.raises(LeafError) as info:
         root.tick_once()
     assert info.value.node_path == "Root/Inner/Boom"

@@ -24,7 +24,9 @@ class _Writer(MissionBehaviour):
 
 def test_a_read_with_a_writer_passes(make_ctx) -> None:
     ctx = make_ctx()
-    root = py_trees.composites.Sequence("root", memory=False, children=[_Writer(ctx, ctx.keys.goal), _Reader(ctx, ctx.keys.goal)])
+    root = py_trees.composites.Sequence(
+        "root", memory=False, children=[_Writer(ctx, ctx.keys.goal), _Reader(ctx, ctx.keys.goal)]
+    )
     readers, writers = blackboard_contract(root)
     assert readers[ctx.keys.goal] == {"Reader"}
     assert writers[ctx.keys.goal] == {"Writer"}

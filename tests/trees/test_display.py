@@ -9,7 +9,11 @@ def _tree() -> py_trees.behaviour.Behaviour:
     a = ScriptedBehaviour("A", [Status.SUCCESS])
     b = ScriptedBehaviour("B", [Status.RUNNING])
     inv = py_trees.decorators.Inverter("Not", ScriptedBehaviour("C", [Status.FAILURE]))
-    return py_trees.composites.Sequence("Root", memory=False, children=[a, py_trees.composites.Selector("Pick", memory=False, children=[inv, b])])
+    return py_trees.composites.Sequence(
+        "Root",
+        memory=False,
+        children=[a, py_trees.composites.Selector("Pick", memory=False, children=[inv, b])],
+    )
 
 
 def test_tree_text_shows_structure_and_statuses() -> None:

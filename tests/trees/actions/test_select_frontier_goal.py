@@ -11,7 +11,9 @@ from trees.policies import ClosestFrontierPolicy
 
 def _targets(points: list[tuple[float, float]]) -> FrontierTargets:
     n = len(points)
-    return FrontierTargets(np.array(points, dtype=np.float64).reshape(-1, 2), np.zeros(n, np.int64), np.ones(n, np.int64))
+    return FrontierTargets(
+        np.array(points, dtype=np.float64).reshape(-1, 2), np.zeros(n, np.int64), np.ones(n, np.int64)
+    )
 
 
 def test_picks_the_closest_selectable_frontier_and_skips_blacklisted(make_ctx) -> None:

@@ -8,7 +8,9 @@ from trees.conditions.is_exploration_complete import IsExplorationComplete
 
 def _targets(points):
     n = len(points)
-    return FrontierTargets(np.array(points, dtype=np.float64).reshape(-1, 2), np.zeros(n, np.int64), np.ones(n, np.int64))
+    return FrontierTargets(
+        np.array(points, dtype=np.float64).reshape(-1, 2), np.zeros(n, np.int64), np.ones(n, np.int64)
+    )
 
 
 def test_not_complete_before_any_frontier_map(make_ctx) -> None:

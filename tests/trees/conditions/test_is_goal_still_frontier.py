@@ -9,7 +9,9 @@ from trees.context import Goal, GoalSource
 
 def _targets(points):
     n = len(points)
-    return FrontierTargets(np.array(points, dtype=np.float64).reshape(-1, 2), np.zeros(n, np.int64), np.ones(n, np.int64))
+    return FrontierTargets(
+        np.array(points, dtype=np.float64).reshape(-1, 2), np.zeros(n, np.int64), np.ones(n, np.int64)
+    )
 
 
 def test_table_of_cases(make_ctx) -> None:

@@ -1,0 +1,420 @@
+"""The embedded, offline, neuro-symbolic reasoner: the default backend and every backend's fallback.
+
+Decomposition = symbolic parse (``instruction.py``) + neural grounding with MiniLM:
+
+1. Contexts. Each KB context scores the best cosine similarity between any instruction clause
+   and its paraphrases; a cue word outside object names activates it outright. This carries
+   unseen phrasings ("the forecast calls for showers") onto known contexts ("rain").
+2. Items. A requested item that names a context category ("tools") expands to the context's
+   objects; a generic item that an active context refines ("jacket" + rain) becomes the
+   refined object ("rain jacket", with its attributes and look-alikes to avoid); any other
+   item is kept as asked, attributes included ("tall white trash bin"), its head mapped onto
+   the vocabulary (lexically, else by embedding when it is a near-synonym).
+3. Indefinite requests ("something to ...", "get me ready", or no item at all) take the best
+   context's default objects (only the wearable ones for "something to wear"); with no context
+   above threshold, the instruction is matched against the whole vocabulary (>= 1000 names), so
+   concepts the KB has never heard of still yield targets; objects the instruction merely
+   mentions ("the pipe" in "measure the perimeter of a pipe") are excluded.
+
+Replanning is symbolic (``symbolic.py``); ``verify`` scores best-view captions against the
+target description with attribute and look-alike terms; ``label_room`` compares the room's
+objects with room-type descriptions.
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from executive.plan import GoToTask, MemorySummary, Plan, SubtaskEvent, Target, normalise_name
+from executive.reasoners.embeddings import Embedder, Vectors, cosine, shared_embedder
+from executive.reasoners.instruction import InstructionParser, ItemRequest, ParsedInstruction
+from executive.reasoners.knowledge import Context, ContextObject, KnowledgeBase, default_knowledge
+from executive.reasoners.protocol import Candidate, ReasonerError, Verification
+from executive.reasoners.symbolic import advance, next_subtasks
+from executive.reasoners.text import key_of, tokenize
+
+_LOG = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True)
+class EmbeddedReasonerParams:
+    """Thresholds of the embedded reasoner (all similarities are MiniLM cosines, unitless, -1..1).
+
+    Attributes:
+        context_threshold: a context is active when a clause is at least this similar to one of
+            its phrases.
+        secondary_margin: further contexts join the best one for an indefinite request when within
+            this similarity of it and active on their own.
+        synonym_threshold: an unknown noun is replaced by the nearest vocabulary name at or above this.
+        retrieval_threshold: minimum similarity of a vocabulary name retrieved for an unknown concept.
+        retrieval_margin: further names are retrieved when within this similarity of the best one.
+        retrieval_max: at most this many names are retrieved for one unknown concept (count).
+        verify_threshold: ``verify`` accepts its best candidate only at or above this score (0..1).
+        max_prompts: detector prompts per target (count).
+    """
+
+    context_threshold: float = 0.55
+    secondary_margin: float = 0.03
+    synonym_threshold: float = 0.82
+    retrieval_threshold: float = 0.40
+    retrieval_margin: float = 0.03
+    retrieval_max: int = 2
+    verify_threshold: float = 0.45
+    max_prompts: int = 3
+
+
+@dataclass(frozen=True)
+class ContextMatch:
+    """A context's activation for one instruction: cosine ``score`` and whether a cue word fired."""
+
+    context: Context
+    score: float
+    cue: str | None
+
+    @property
+    def strength(self) -> float:
+        """Cue hits count as a perfect match."""
+        return 1.0 if self.cue else self.score
+
+
+@dataclass
+class Grounding:
+    """What decomposition found: targets, per-target room hints and a human-readable trace."""
+
+    targets: list[Target] = field(default_factory=list)
+    room_hints: dict[str, str | None] = field(default_factory=dict)
+    contexts: list[ContextMatch] = field(default_factory=list)
+    notes: list[str] = field(default_factory=list)
+
+    def add(self, target: Target, room_hint: str | None, note: str) -> None:
+        """Add ``target`` unless a target of that name exists (then keep the larger count)."""
+        key = normalise_name(target.name)
+        for index, existing in enumerate(self.targets):
+            if normalise_name(existing.name) == key:
+                if target.count > existing.count:
+                    self.targets[index] = existing.model_copy(update={"count": target.count})
+                return
+        self.targets.append(target)
+        self.room_hints[key] = room_hint
+        self.notes.append(note)
+
+
+class EmbeddedReasoner:
+    """Offline NeSy reasoner over the packaged knowledge base and MiniLM embeddings.
+
+    Args:
+        embedder: the sentence embedder (default: the process-wide MiniLM).
+        knowledge: the knowledge base (default: the packaged one).
+        params: thresholds.
+
+    Raises:
+        EmbeddingUnavailableError: when no embedder is given and MiniLM cannot be loaded.
+    """
+
+    def __init__(
+        self,
+        embedder: Embedder | None = None,
+        knowledge: KnowledgeBase | None = None,
+        params: EmbeddedReasonerParams | None = None,
+    ) -> None:
+        self.embedder = embedder or shared_embedder()
+        self.knowledge = knowledge or default_knowledge()
+        self.params = params or EmbeddedReasonerParams()
+        self.parser = InstructionParser(self.knowledge.vocabulary, self.knowledge.room_names())
+        vocabulary = self.knowledge.vocabulary
+        self._context_rows: list[int] = []
+        phrases: list[str] = []
+        for index, context in enumerate(self.knowledge.contexts):
+            phrases.extend(context.phrases)
+            self._context_rows.extend([index] * len(context.phrases))
+        self._phrase_bank = self.embedder.encode_bank(phrases)
+        surfaces: list[str] = []
+        self._surface_rows: list[int] = []
+        for index, name in enumerate(vocabulary.names):
+            for surface in vocabulary.surfaces(name):
+                surfaces.append(surface)
+                self._surface_rows.append(index)
+        self._surface_bank = self.embedder.encode_bank(surfaces)
+        self._room_bank = self.embedder.encode_bank([room.description for room in self.knowledge.rooms])
+        self._context_index = np.asarray(self._context_rows)
+        self._surface_index = np.asarray(self._surface_rows)
+
+    # --- Reasoner protocol ---------------------------------------------------------------------
+
+    def decompose(self, instruction: str, memory: MemorySummary, *, feedback: str | None = None) -> Plan:
+        """Targets and first subtasks for ``instruction`` (``feedback`` is ignored: answers are valid).
+
+        Raises:
+            ReasonerError: no target could be derived from the instruction.
+        """
+        grounding = self.ground(instruction)
+        if not grounding.targets:
+            raise ReasonerError(f"no target found in instruction {instruction!r}")
+        subtasks = next_subtasks(grounding.targets, memory, grounding.room_hints)
+        return Plan(
+            targets=grounding.targets,
+            subtasks=subtasks,
+            done=not subtasks,
+            reasoning="; ".join(grounding.notes),
+        )
+
+    def replan(
+        self,
+        instruction: str,
+        plan: Plan,
+        memory: MemorySummary,
+        event: SubtaskEvent,
+        *,
+        feedback: str | None = None,
+    ) -> Plan:
+        """Apply the symbolic replanning rules; a node whose ``go_to`` just failed is skipped once."""
+        excluded: set[str] = set()
+        subtask = event.subtask
+        if isinstance(subtask, GoToTask) and event.outcome == "failed":
+            excluded.add(subtask.node_id)
+        return advance(plan, memory, excluded_nodes=excluded)
+
+    def verify(self, target: Target, candidates: list[Candidate]) -> Verification:
+        """Score each candidate's best-view caption against the target; pick the best if good enough.
+
+        The score (0..1) mixes caption-vs-description similarity, label-vs-prompt similarity, the
+        share of the target's attributes the caption states, and a penalty when the caption is
+        closer to a look-alike (``target.avoid``) than to the target.
+        """
+        if not candidates:
+            return Verification(node_id=None, scores={}, reason="no candidates")
+        scores = {candidate.node_id: self._match_score(target, candidate) for candidate in candidates}
+        best = max(scores, key=lambda node: scores[node])
+        if scores[best] < self.params.verify_threshold:
+            return Verification(
+                node_id=None,
+                scores=scores,
+                reason=f"best candidate {best} scores {scores[best]:.2f} < {self.params.verify_threshold:.2f}",
+            )
+        return Verification(node_id=best, scores=scores, reason=f"{best} matches {target.description!r} best")
+
+    def label_room(self, object_labels: list[str]) -> str:
+        """The room type whose description is most similar to the room's objects (``"unknown"`` if none)."""
+        labels = [label for label in object_labels if label.strip()]
+        if not labels:
+            return "unknown"
+        vectors = self.embedder.encode([f"a room with {', '.join(labels)}", *labels])
+        similarity = cosine(vectors, self._room_bank)
+        # The whole-room sentence and the per-object average vote equally.
+        score = 0.5 * similarity[0] + 0.5 * similarity[1:].mean(axis=0)
+        return self.knowledge.rooms[int(np.argmax(score))].name
+
+    # --- grounding -----------------------------------------------------------------------------
+
+    def ground(self, instruction: str) -> Grounding:
+        """Targets, room hints and the trace for ``instruction`` (the decomposition without memory)."""
+        parsed = self.parser.parse(instruction)
+        queries = list(dict.fromkeys([*parsed.clauses, parsed.text.lower()]))
+        unknown = [item.head for item in parsed.items if not item.indefinite and item.name is None]
+        vectors = self.embedder.encode(queries + unknown)
+        query_vectors, head_vectors = vectors[: len(queries)], vectors[len(queries) :]
+        contexts = self._match_contexts(parsed, query_vectors)
+        grounding = Grounding(contexts=contexts)
+        active = [match for match in contexts if match.cue or match.score >= self.params.context_threshold]
+        heads = dict(zip(unknown, head_vectors, strict=True))
+        indefinite = [item for item in parsed.items if item.indefinite]
+        for item in parsed.items:
+            if not item.indefinite:
+                self._ground_item(item, heads.get(item.head), active, parsed, grounding)
+        if indefinite or not parsed.items:
+            wear = any(item.wear for item in indefinite)
+            if active:
+                self._ground_context(active, wear, parsed, grounding)
+            else:
+                self._ground_unknown_concept(parsed, query_vectors, grounding)
+        return grounding
+
+    def _match_contexts(self, parsed: ParsedInstruction, query_vectors: Vectors) -> list[ContextMatch]:
+        similarity = cosine(query_vectors, self._phrase_bank).max(axis=0)
+        best = np.full(len(self.knowledge.contexts), -1.0)
+        np.maximum.at(best, self._context_index, similarity)
+        words = list(parsed.tokens)
+        matches = []
+        for index, context in enumerate(self.knowledge.contexts):
+            cue = next((cue for cue in context.cues if _cue_present(cue, words, parsed)), None)
+            matches.append(ContextMatch(context, float(best[index]), cue))
+        return sorted(matches, key=lambda match: -match.strength)
+
+    def _ground_item(
+        self,
+        item: ItemRequest,
+        head_vector: Vectors | None,
+        active: list[ContextMatch],
+        parsed: ParsedInstruction,
+        grounding: Grounding,
+    ) -> None:
+        category = self._category_context(item.head)
+        if category is not None:
+            for obj in category.defaults:
+                grounding.add(
+                    self._target(obj, category, item.attributes, 1),
+                    parsed.room_hint or category.room_hint,
+                    f"{item.head!r} -> {obj.name} ({category.name})",
+                )
+            return
+        name = item.name or self._synonym(head_vector) or item.head
+        refined = self._refine(name, active)
+        if refined is not None:
+            obj, context = refined
+            grounding.add(
+                self._target(obj, context, item.attributes, item.count),
+                parsed.room_hint,
+                f"{item.head!r} + {context.name} -> {obj.name}",
+            )
+            return
+        grounding.add(
+            self._plain_target(name, item.attributes, item.count),
+            parsed.room_hint,
+            f"requested {name}" + (f" ({' '.join(item.attributes)})" if item.attributes else ""),
+        )
+
+    def _ground_context(
+        self, active: list[ContextMatch], wear: bool, parsed: ParsedInstruction, grounding: Grounding
+    ) -> None:
+        primary = active[0]
+        chosen = [primary] + [
+            match
+            for match in active[1:]
+            if match.cue and match.strength >= primary.strength - self.params.secondary_margin
+        ]
+        covered: set[str] = set()
+        for match in chosen:
+            objects = [obj for obj in match.context.defaults if obj.wear] if wear else []
+            for obj in objects or list(match.context.defaults):
+                generic = set(obj.is_a)
+                if generic & covered:
+                    continue  # a second context must not add a second jacket
+                covered |= generic
+                why = f"cue {match.cue!r}" if match.cue else f"similarity {match.score:.2f}"
+                grounding.add(
+                    self._target(obj, match.context, (), 1),
+                    parsed.room_hint or match.context.room_hint,
+                    f"{match.context.name} ({why}) -> {obj.name}",
+                )
+
+    def _ground_unknown_concept(
+        self, parsed: ParsedInstruction, query_vectors: Vectors, grounding: Grounding
+    ) -> None:
+        vocabulary = self.knowledge.vocabulary
+        similarity = cosine(query_vectors, self._surface_bank).max(axis=0)
+        per_name = np.full(len(vocabulary), -1.0)
+        np.maximum.at(per_name, self._surface_index, similarity)
+        excluded = {vocabulary.names.index(name) for name in parsed.incidental if name in vocabulary.names}
+        excluded |= {vocabulary.names.index(t.name) for t in grounding.targets if t.name in vocabulary.names}
+        for index in excluded:
+            per_name[index] = -1.0
+        order = np.argsort(-per_name)
+        best = float(per_name[order[0]])
+        if best < self.params.retrieval_threshold:
+            grounding.notes.append(f"no context and no vocabulary name above {self.params.retrieval_threshold}")
+            return
+        for index in order[: self.params.retrieval_max]:
+            score = float(per_name[index])
+            if score < best - self.params.retrieval_margin:
+                break
+            name = vocabulary.names[int(index)]
+            grounding.add(
+                self._plain_target(name, (), 1, need="inferred"),
+                parsed.room_hint,
+                f"no KB context; vocabulary match {name} ({score:.2f})",
+            )
+
+    # --- helpers -------------------------------------------------------------------------------
+
+    def _category_context(self, head: str) -> Context | None:
+        key = key_of(tokenize(head))
+        for context in self.knowledge.contexts:
+            if any(key_of(category.split()) == key for category in context.categories):
+                return context
+        return None
+
+    def _synonym(self, head_vector: Vectors | None) -> str | None:
+        if head_vector is None:
+            return None
+        similarity = cosine(head_vector[None, :], self._surface_bank)[0]
+        best = int(np.argmax(similarity))
+        if similarity[best] < self.params.synonym_threshold:
+            return None
+        return self.knowledge.vocabulary.names[self._surface_rows[best]]
+
+    def _refine(self, name: str, active: list[ContextMatch]) -> tuple[ContextObject, Context] | None:
+        key = key_of(tokenize(name))
+        for match in active:
+            for obj in match.context.objects:
+                if obj.name == name or any(key_of(generic.split()) == key for generic in obj.is_a):
+                    return obj, match.context
+        return None
+
+    def _prompts(self, name: str, attributes: tuple[str, ...] | list[str]) -> list[str]:
+        surfaces = list(self.knowledge.vocabulary.surfaces(name)) if name in self.knowledge.vocabulary else [name]
+        prompts = [" ".join([*attributes, name])] if attributes else []
+        prompts += surfaces
+        return list(dict.fromkeys(prompts))[: self.params.max_prompts]
+
+    def _target(
+        self, obj: ContextObject, context: Context, attributes: tuple[str, ...], count: int
+    ) -> Target:
+        merged = list(dict.fromkeys([*attributes, *obj.attributes]))
+        return Target(
+            name=obj.name,
+            need=context.name,
+            prompts=self._prompts(obj.name, list(attributes)),
+            attributes=merged,
+            avoid=list(obj.avoid),
+            count=count,
+        )
+
+    def _plain_target(self, name: str, attributes: tuple[str, ...], count: int, need: str = "requested") -> Target:
+        return Target(
+            name=name,
+            need=need,
+            prompts=self._prompts(name, attributes),
+            attributes=list(attributes),
+            count=count,
+        )
+
+    def _match_score(self, target: Target, candidate: Candidate) -> float:
+        text = candidate.caption or candidate.label
+        look_alikes = list(target.avoid)
+        vectors = self.embedder.encode([text, candidate.label, target.description, *target.prompts, *look_alikes])
+        caption, label, description = vectors[0], vectors[1], vectors[2]
+        prompts = vectors[3 : 3 + len(target.prompts)]
+        avoid = vectors[3 + len(target.prompts) :]
+        caption_match = float(caption @ description)
+        label_match = float(np.max(prompts @ label))
+        words = set(tokenize(f"{candidate.caption} {candidate.label}"))
+        attribute_share = (
+            sum(all(word in words for word in tokenize(attr)) for attr in target.attributes) / len(target.attributes)
+            if target.attributes
+            else 1.0
+        )
+        penalty = 0.0
+        if len(avoid):
+            closest_look_alike = float(np.max(avoid @ caption))
+            penalty = max(0.0, closest_look_alike - float(np.max(prompts @ caption)))
+        score = 0.5 * caption_match + 0.25 * label_match + 0.25 * attribute_share - penalty
+        return float(np.clip(score, 0.0, 1.0))
+
+
+def _cue_present(cue: str, words: list[str], parsed: ParsedInstruction) -> bool:
+    """True when ``cue`` occurs as whole words, not strictly inside a longer object name."""
+    cue_words = cue.split()
+    cue_key = key_of(cue_words)
+    length = len(cue_words)
+    for start in range(len(words) - length + 1):
+        if key_of(words[start : start + length]) != cue_key:
+            continue
+        inside_longer = any(
+            m.start <= start and start + length <= m.end and m.end - m.start > length for m in parsed.mentions
+        )
+        if not inside_longer:
+            return True
+    return False

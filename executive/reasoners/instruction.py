@@ -1,0 +1,413 @@
+"""Symbolic parse of an operator instruction: requested items, counts, attributes, room hints.
+
+No embeddings here: this is the rule-based half of the embedded reasoner. It finds the request
+verbs ("find", "bring", "look for", "there is", "check the garage for"), splits what follows
+into items ("an umbrella, an appropriate jacket, and shoes"), and for each item keeps its head
+noun (a vocabulary name when it is one), its count, its descriptive attributes ("tall white"),
+and whether it is *indefinite* ("something to measure the pipe", "what I need", "the
+equipment"), which leaves the choice of objects to the context. Everything that is not an
+item is context text, for the grounding step to match against the knowledge base.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from executive.reasoners.knowledge import Mention, Vocabulary
+from executive.reasoners.text import key_of, parse_count
+
+_WORD = re.compile(r"[A-Za-z0-9]+(?:['\-][A-Za-z0-9]+)*|,")
+_CLAUSE_BREAK = re.compile(r"[.!?;:\n]+")
+
+# (tokens, strictness): 0 anywhere; 1 not after a determiner ("the need"); 2 only where an
+# imperative can start ("weather report indicates" is no request).
+_TRIGGERS: tuple[tuple[tuple[str, ...], int], ...] = tuple(
+    (tuple(phrase.split()), strictness)
+    for phrase, strictness in (
+        ("find", 0),
+        ("locate", 0),
+        ("fetch", 0),
+        ("bring", 0),
+        ("grab", 0),
+        ("get", 0),
+        ("retrieve", 0),
+        ("pick up", 0),
+        ("look for", 0),
+        ("looking for", 0),
+        ("search for", 0),
+        ("searching for", 0),
+        ("hunt for", 0),
+        ("seek", 0),
+        ("go to", 0),
+        ("head to", 0),
+        ("navigate to", 0),
+        ("walk to", 0),
+        ("move to", 0),
+        ("drive to", 0),
+        ("take me to", 0),
+        ("show me", 0),
+        ("hand me", 0),
+        ("pass me", 0),
+        ("give me", 0),
+        ("where is", 0),
+        ("where are", 0),
+        ("where's", 0),
+        ("there is", 0),
+        ("there are", 0),
+        ("there's", 0),
+        ("there seems to be", 0),
+        ("there might be", 0),
+        ("there may be", 0),
+        ("there should be", 0),
+        ("is there", 0),
+        ("are there", 0),
+        ("can't find", 0),
+        ("cannot find", 0),
+        ("need", 1),
+        ("needs", 1),
+        ("want", 1),
+        ("wants", 1),
+        ("require", 1),
+        ("requires", 1),
+        ("lost", 1),
+        ("misplaced", 1),
+        ("report", 2),
+        ("spot", 2),
+        ("identify", 2),
+        ("collect", 2),
+        ("gather", 2),
+        ("prepare", 2),
+        ("pack", 2),
+    )
+)
+# Verbs whose object is a place, with the sought items after "for": "check the garage for tools".
+_SEARCH_VERBS = frozenset({"check", "search", "look", "inspect", "explore", "scan", "comb", "hunt", "try"})
+_IMPERATIVE_START = frozenset({"", ",", "and", "then", "please", "to", "also", "you", "can", "could", "will"})
+
+DETERMINERS = frozenset(
+    {
+        "a", "an", "the", "some", "any", "my", "his", "her", "their", "our", "your", "its", "this",
+        "that", "these", "those", "me", "him", "us", "them", "you", "please", "also", "just",
+        "another", "each", "every", "all", "of", "for", "pair", "couple", "quickly", "again",
+    }
+)  # fmt: skip
+_PRONOUNS = frozenset({"it", "them", "her", "him", "me", "us", "one", "ones", "there", "here"})
+INDEFINITE = frozenset(
+    {
+        "something", "anything", "everything", "stuff", "things", "thing", "items", "item", "gear",
+        "equipment", "supplies", "essentials", "necessities", "whatever", "what", "ready", "dressed",
+        "prepared", "equipped", "clothes", "clothing", "outfit", "attire", "garments", "kit",
+    }
+)  # fmt: skip
+_WEAR_WORDS = frozenset({"wear", "wearing", "dressed", "clothes", "clothing", "outfit", "attire", "garments"})
+# Evaluative modifiers: they ask for the context's choice, they do not describe the object.
+VAGUE = frozenset(
+    {
+        "appropriate", "suitable", "proper", "right", "correct", "good", "nice", "necessary", "needed",
+        "relevant", "matching", "fitting", "adequate", "decent", "sensible", "useful", "required",
+        "best", "favourite", "favorite", "usual", "own", "perfect", "ideal", "certain",
+    }
+)  # fmt: skip
+# Words that end an item's noun phrase; what follows is context ("a jacket for the rain").
+_CUT = frozenset(
+    {
+        "for", "to", "in", "on", "at", "near", "from", "by", "with", "that", "which", "who", "so",
+        "because", "since", "if", "when", "before", "after", "while", "under", "inside", "behind",
+        "beside", "next", "outside", "into", "onto", "around", "somewhere", "where", "over", "there",
+        "here", "please", "today", "tonight", "now", "first", "too", "wearing", "is", "are", "was",
+        "were", "and", "or", "then", "as", "than", "like", "up", "down", "off", "out", "this",
+        "tomorrow", "soon", "asap", "immediately",
+    }
+)  # fmt: skip
+_SEPARATORS = frozenset({",", "and", "or", "plus", "then"})
+_TAIL_DESCRIBERS = frozenset({"in", "with", "wearing"})
+COLOURS = frozenset(
+    {
+        "red", "green", "blue", "yellow", "orange", "purple", "pink", "brown", "black", "white",
+        "grey", "gray", "silver", "gold", "golden", "beige", "navy", "maroon", "teal", "turquoise",
+        "cyan", "magenta", "violet", "tan", "cream", "ivory", "khaki", "olive", "striped", "spotted",
+        "checkered", "plaid", "floral",
+    }
+)  # fmt: skip
+
+
+@dataclass(frozen=True)
+class ItemRequest:
+    """One requested item of an instruction.
+
+    Attributes:
+        text: the item's words as written (lower case), e.g. ``"an appropriate jacket"``.
+        name: the head noun's canonical vocabulary name, or None when it is not a vocabulary name.
+        head: the head noun phrase (``"jacket"``, ``"tools"``, ``"flux capacitor"``); ``""`` for
+            indefinite items.
+        attributes: descriptive modifiers kept for the target (``("tall", "white")``).
+        count: how many are wanted (``"two chairs"`` -> 2).
+        indefinite: True when the context must decide what the item is ("something to ...").
+        wear: True when the item is to be worn ("something to wear", "get him dressed").
+        purpose: what an indefinite item is for (``"to measure the perimeter of a pipe"``).
+    """
+
+    text: str
+    name: str | None
+    head: str
+    attributes: tuple[str, ...] = ()
+    count: int = 1
+    indefinite: bool = False
+    wear: bool = False
+    purpose: str = ""
+
+
+@dataclass(frozen=True)
+class ParsedInstruction:
+    """The symbolic parse of an instruction.
+
+    Attributes:
+        text: the instruction as given.
+        clauses: its sentences / clauses, lower case.
+        items: requested items in order of mention (may be empty: pure context).
+        room_hint: the room type named as the place to search, or None.
+        tokens: all tokens (lower-case words and commas), for cue matching.
+        mentions: vocabulary names found in ``tokens``.
+        incidental: canonical names mentioned but not requested ("pipe" in "measure a pipe").
+    """
+
+    text: str
+    clauses: tuple[str, ...]
+    items: tuple[ItemRequest, ...]
+    room_hint: str | None
+    tokens: tuple[str, ...]
+    mentions: tuple[Mention, ...]
+    incidental: tuple[str, ...]
+
+    @property
+    def has_specific_items(self) -> bool:
+        """True when at least one item names a concrete object."""
+        return any(not item.indefinite for item in self.items)
+
+
+def _words(text: str) -> tuple[list[str], list[str]]:
+    raw = _WORD.findall(text)
+    return [word.lower() for word in raw], raw
+
+
+class InstructionParser:
+    """Parses instructions against a vocabulary and a table of room names.
+
+    Args:
+        vocabulary: the object vocabulary.
+        rooms: room surface form (``"living room"``, ``"lounge"``) -> room type name.
+    """
+
+    def __init__(self, vocabulary: Vocabulary, rooms: dict[str, str]) -> None:
+        self.vocabulary = vocabulary
+        self._rooms = {tuple(surface.split()): name for surface, name in rooms.items()}
+        self._room_lengths = sorted({len(key) for key in self._rooms}, reverse=True)
+
+    def parse(self, instruction: str) -> ParsedInstruction:
+        """Parse ``instruction``.
+
+        Raises:
+            ValueError: the instruction has no words.
+        """
+        clauses = [clause.strip() for clause in _CLAUSE_BREAK.split(instruction) if clause.strip()]
+        if not clauses or not any(_WORD.search(clause) for clause in clauses):
+            raise ValueError("empty instruction")
+        all_tokens: list[str] = []
+        all_mentions: list[Mention] = []
+        items: list[ItemRequest] = []
+        requested_spans: list[tuple[int, int]] = []
+        room_hint: str | None = None
+        for clause in clauses:
+            tokens, raw = _words(clause)
+            offset = len(all_tokens)
+            mentions = self.vocabulary.mentions(tokens)
+            clause_room = self._room_hint(tokens, mentions)
+            room_hint = room_hint or clause_room
+            for item, span in self._clause_items(tokens, raw, mentions):
+                items.append(item)
+                requested_spans.append((span[0] + offset, span[1] + offset))
+            all_tokens.extend(tokens)
+            all_mentions.extend(Mention(m.start + offset, m.end + offset, m.canonical) for m in mentions)
+        incidental = tuple(
+            dict.fromkeys(
+                mention.canonical
+                for mention in all_mentions
+                if not any(start <= mention.start and mention.end <= end for start, end in requested_spans)
+                and not _used_as_verb(all_tokens, mention.start)
+            )
+        )
+        return ParsedInstruction(
+            text=instruction,
+            clauses=tuple(clause.lower() for clause in clauses),
+            items=tuple(items),
+            room_hint=room_hint,
+            tokens=tuple(all_tokens),
+            mentions=tuple(all_mentions),
+            incidental=incidental,
+        )
+
+    # --- rooms ---------------------------------------------------------------------------------
+
+    def _room_at(self, tokens: list[str], index: int) -> tuple[str, int] | None:
+        for length in self._room_lengths:
+            name = self._rooms.get(tuple(tokens[index : index + length]))
+            if name is not None:
+                return name, length
+        return None
+
+    def _room_hint(self, tokens: list[str], mentions: list[Mention]) -> str | None:
+        for index in range(len(tokens)):
+            # A room must read as a place ("the garage", "in my bedroom"), not a verb ("study").
+            if index == 0 or tokens[index - 1] not in DETERMINERS | {"in", "into", "to", "at", "from"}:
+                continue
+            found = self._room_at(tokens, index)
+            if found is None:
+                continue
+            name, length = found
+            if any(m.start <= index and index + length <= m.end for m in mentions):
+                continue  # "garden hose", "laundry basket" name objects, not places
+            return name
+        return None
+
+    # --- requests ------------------------------------------------------------------------------
+
+    def _trigger_at(self, tokens: list[str], index: int) -> int:
+        """Length of the request trigger starting at ``index`` (0 when there is none)."""
+        previous = tokens[index - 1] if index > 0 else ""
+        for phrase, strictness in sorted(_TRIGGERS, key=lambda entry: -len(entry[0])):
+            if tuple(tokens[index : index + len(phrase)]) != phrase:
+                continue
+            if strictness == 1 and (previous in DETERMINERS or tokens[index + len(phrase) : index + len(phrase) + 1] == ["to"]):
+                continue  # "the need", "I need to measure" (a purpose, not an object)
+            if strictness == 2 and previous not in _IMPERATIVE_START:
+                continue
+            return len(phrase)
+        if tokens[index] == "for" and any(token in _SEARCH_VERBS for token in tokens[:index]):
+            return 1
+        return 0
+
+    def _clause_items(
+        self, tokens: list[str], raw: list[str], mentions: list[Mention]
+    ) -> list[tuple[ItemRequest, tuple[int, int]]]:
+        protected = {index for m in mentions for index in range(m.start, m.end)}
+        found: list[tuple[ItemRequest, tuple[int, int]]] = []
+        index = 0
+        while index < len(tokens):
+            length = self._trigger_at(tokens, index) if index not in protected else 0
+            if not length:
+                index += 1
+                continue
+            start = index + length
+            chunks = self._split(tokens, start, protected)
+            for chunk_start, chunk_end in chunks:
+                item = self._item(tokens, raw, chunk_start, chunk_end, mentions)
+                if item is None:
+                    continue
+                found.append(item)
+                if item[0].indefinite:
+                    return found  # the rest of the clause says what the indefinite item is for
+            index = chunks[-1][1] if chunks else start
+            index = max(index, start)
+        return found
+
+    def _split(self, tokens: list[str], start: int, protected: set[int]) -> list[tuple[int, int]]:
+        """Item chunks ``[a, b)`` after a trigger, split at separators and at the next trigger."""
+        chunks: list[tuple[int, int]] = []
+        chunk_start = start
+        index = start
+        while index < len(tokens):
+            token = tokens[index]
+            if index not in protected and token in _SEPARATORS:
+                if index > chunk_start:
+                    chunks.append((chunk_start, index))
+                chunk_start = index + 1
+            elif index not in protected and index > start and self._trigger_at(tokens, index):
+                if index > chunk_start:
+                    chunks.append((chunk_start, index))
+                return chunks  # the next request verb starts its own items
+            index += 1
+        if len(tokens) > chunk_start:
+            chunks.append((chunk_start, len(tokens)))
+        return chunks
+
+    def _is_name(self, word: str, index: int) -> bool:
+        """A capitalised word inside a clause that is no object name: a person ("Rob")."""
+        return index > 0 and word[:1].isupper() and self.vocabulary.lookup(word) is None
+
+    def _item(
+        self, tokens: list[str], raw: list[str], start: int, end: int, mentions: list[Mention]
+    ) -> tuple[ItemRequest, tuple[int, int]] | None:
+        count = 1
+        index = start
+        while index < end:
+            token = tokens[index]
+            number = parse_count(token)
+            if number is not None and not (token == "one" and index + 1 < end and tokens[index + 1] == "of"):
+                count = number
+            elif token in DETERMINERS or token.endswith("'s") or self._is_name(raw[index], index):
+                pass  # articles, possessives ("Rob's"), names ("find Rob a coat")
+            else:
+                break
+            index += 1
+        text = " ".join(tokens[start:end])
+        if index >= end:
+            return None
+        if tokens[index] in INDEFINITE and not any(m.start == index and m.end > index + 1 for m in mentions):
+            purpose = " ".join(tokens[index + 1 : len(tokens)])
+            wear = tokens[index] in _WEAR_WORDS or any(word in _WEAR_WORDS for word in tokens[index + 1 :])
+            item = ItemRequest(text, None, "", count=count, indefinite=True, wear=wear, purpose=purpose)
+            return item, (index, index + 1)  # nouns of the purpose stay incidental ("a pipe")
+        head_end = index
+        while head_end < end and (tokens[head_end] not in _CUT or _inside(head_end, mentions)):
+            head_end += 1
+        words = tokens[index:head_end]
+        if not words or all(word in _PRONOUNS for word in words):
+            return None
+        room = self._room_at(tokens, index)
+        if room is not None and room[1] == len(words):
+            return None  # "go to the kitchen": a place, not an object
+        inside = [m for m in mentions if index <= m.start and m.end <= head_end]
+        if inside:
+            head_mention = inside[-1]  # English noun phrases end with their head
+            name: str | None = head_mention.canonical
+            head = " ".join(tokens[head_mention.start : head_mention.end])
+            modifiers = tokens[index : head_mention.start]
+        else:
+            name, head, modifiers = None, " ".join(words), []
+        attributes = [word for word in modifiers if word not in VAGUE and word not in DETERMINERS]
+        attributes += _tail_attributes(tokens[head_end:end], mentions, head_end)
+        return (
+            ItemRequest(text, name, head, tuple(dict.fromkeys(attributes)), count=count),
+            (index, head_end),
+        )
+
+
+_VERB_CONTEXT = frozenset({"", ",", "to", "i", "we", "you", "they", "please", "let's", "can", "will", "and"})
+
+
+def _used_as_verb(tokens: list[str], index: int) -> bool:
+    """True for a vocabulary word read as a verb ("I need to *ladle* it"), not a thing acted on."""
+    return (tokens[index - 1] if index > 0 else "") in _VERB_CONTEXT
+
+
+def _inside(index: int, mentions: list[Mention]) -> bool:
+    return any(m.start <= index < m.end for m in mentions)
+
+
+def _tail_attributes(tail: list[str], mentions: list[Mention], offset: int) -> list[str]:
+    """Attributes given after the noun: "a man in white", "a woman in a green dress"."""
+    if not tail or tail[0] not in _TAIL_DESCRIBERS:
+        return []
+    found: list[str] = []
+    for position, word in enumerate(tail[1:], start=1):
+        if word in _CUT:
+            break
+        if word in COLOURS or any(m.start == offset + position for m in mentions):
+            found.append(word)
+    return found
+
+
+def mention_key(text: str) -> tuple[str, ...]:
+    """Matching key of a short phrase (singularised last word)."""
+    return key_of(text.split())

@@ -1,0 +1,320 @@
+"""The embedded reasoner's symbolic knowledge: the object vocabulary, room types and contexts.
+
+``vocabulary.txt`` holds one canonical object name per line with optional ``" | "``-separated
+aliases; ``knowledge.yaml`` holds room types and contexts (needs and situations -> objects, see
+the file's header). Both are loaded once, checked strictly (every KB object must be a vocabulary
+name, every room hint a room type) and then read-only.
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass, field
+from functools import lru_cache
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from executive.reasoners.text import key_of, tokenize
+
+_LOG = logging.getLogger(__name__)
+
+DATA_DIR = Path(__file__).resolve().parent
+VOCABULARY_PATH = DATA_DIR / "vocabulary.txt"
+KNOWLEDGE_PATH = DATA_DIR / "knowledge.yaml"
+
+_MAX_NAME_WORDS = 5
+
+
+class KnowledgeError(ValueError):
+    """The vocabulary or knowledge file is malformed (the message names the file and the field)."""
+
+
+@dataclass(frozen=True)
+class Mention:
+    """A vocabulary name found in a token sequence: tokens ``[start, end)`` name ``canonical``."""
+
+    start: int
+    end: int
+    canonical: str
+
+
+@dataclass(frozen=True)
+class Vocabulary:
+    """Open vocabulary of object names with synonym groups.
+
+    Attributes:
+        names: canonical names, in file order.
+        aliases: canonical name -> its aliases (without the canonical name itself).
+    """
+
+    names: tuple[str, ...]
+    aliases: dict[str, tuple[str, ...]]
+    _exact: dict[tuple[str, ...], str] = field(repr=False)
+    _keyed: dict[tuple[str, ...], str] = field(repr=False)
+
+    @classmethod
+    def from_lines(cls, lines: list[str], source: str = "<vocabulary>") -> Vocabulary:
+        """Parse ``canonical | alias | ...`` lines (``#`` starts a comment line).
+
+        Raises:
+            KnowledgeError: a name appears twice.
+        """
+        names: list[str] = []
+        aliases: dict[str, tuple[str, ...]] = {}
+        exact: dict[tuple[str, ...], str] = {}
+        keyed: dict[tuple[str, ...], str] = {}
+        for number, raw in enumerate(lines, start=1):
+            line = raw.strip()
+            if not line or line.startswith("#"):
+                continue
+            group = [" ".join(tokenize(part)) for part in line.split("|")]
+            group = [part for part in group if part]
+            canonical = group[0]
+            if canonical in aliases:
+                raise KnowledgeError(f"{source}:{number}: duplicate canonical name {canonical!r}")
+            names.append(canonical)
+            aliases[canonical] = tuple(group[1:])
+            for surface in group:
+                tokens = tuple(surface.split())
+                if tokens in exact:
+                    raise KnowledgeError(f"{source}:{number}: {surface!r} already names {exact[tokens]!r}")
+                exact[tokens] = canonical
+        # Singularised keys second, so an exact surface form always wins ("glasses" vs "glass").
+        for tokens, canonical in exact.items():
+            keyed.setdefault(key_of(tokens), canonical)
+        return cls(tuple(names), aliases, exact, keyed)
+
+    def __len__(self) -> int:
+        return len(self.names)
+
+    def __contains__(self, name: object) -> bool:
+        return isinstance(name, str) and self.lookup(name) is not None
+
+    def lookup(self, name: str) -> str | None:
+        """The canonical name for ``name`` (any alias, any case, plural or singular), or None."""
+        tokens = tuple(tokenize(name))
+        return self._match(tokens)
+
+    def canonical(self, name: str) -> str:
+        """The canonical name for ``name`` if it is a vocabulary name, else ``name`` normalised."""
+        found = self.lookup(name)
+        return found if found is not None else " ".join(tokenize(name))
+
+    def surfaces(self, canonical: str) -> tuple[str, ...]:
+        """The canonical name followed by its aliases."""
+        return (canonical, *self.aliases.get(canonical, ()))
+
+    def mentions(self, tokens: list[str]) -> list[Mention]:
+        """Vocabulary names in ``tokens``, longest match first, left to right, non-overlapping."""
+        found: list[Mention] = []
+        index = 0
+        while index < len(tokens):
+            for length in range(min(_MAX_NAME_WORDS, len(tokens) - index), 0, -1):
+                canonical = self._match(tuple(tokens[index : index + length]))
+                if canonical is not None:
+                    found.append(Mention(index, index + length, canonical))
+                    index += length
+                    break
+            else:
+                index += 1
+        return found
+
+    def _match(self, tokens: tuple[str, ...]) -> str | None:
+        if not tokens:
+            return None
+        exact = self._exact.get(tokens)
+        if exact is not None:
+            return exact
+        # A single singular word must match exactly, or adjectives would turn into garments
+        # ("short" -> shorts); plurals and multi-word names match through the singular key.
+        key = key_of(tokens)
+        return self._keyed.get(key) if key != tokens or len(tokens) > 1 else None
+
+
+@dataclass(frozen=True)
+class ContextObject:
+    """An object a context calls for.
+
+    Attributes:
+        name: canonical vocabulary name.
+        is_a: generic nouns this object refines (``"shoes"`` for rain boots).
+        attributes: properties that tell it from look-alikes.
+        avoid: look-alike object names.
+        wear: True for clothing, footwear and worn accessories.
+        default: False when only reachable by refining a generic request.
+    """
+
+    name: str
+    is_a: tuple[str, ...] = ()
+    attributes: tuple[str, ...] = ()
+    avoid: tuple[str, ...] = ()
+    wear: bool = False
+    default: bool = True
+
+
+@dataclass(frozen=True)
+class Context:
+    """A need, situation or activity (``"rain"``, ``"garage tools"``) and the objects it calls for."""
+
+    name: str
+    cues: tuple[str, ...]
+    phrases: tuple[str, ...]
+    objects: tuple[ContextObject, ...]
+    room_hint: str | None = None
+    categories: tuple[str, ...] = ()
+
+    @property
+    def defaults(self) -> tuple[ContextObject, ...]:
+        """The objects an instruction that names only the context asks for."""
+        return tuple(obj for obj in self.objects if obj.default)
+
+
+@dataclass(frozen=True)
+class RoomType:
+    """A room type: its name, aliases and a description embedded for ``label_room``."""
+
+    name: str
+    aliases: tuple[str, ...]
+    description: str
+
+
+@dataclass(frozen=True)
+class KnowledgeBase:
+    """Contexts, room types and the vocabulary they are written in."""
+
+    vocabulary: Vocabulary
+    contexts: tuple[Context, ...]
+    rooms: tuple[RoomType, ...]
+
+    def context(self, name: str) -> Context:
+        """The context called ``name``.
+
+        Raises:
+            KeyError: no such context.
+        """
+        for context in self.contexts:
+            if context.name == name:
+                return context
+        raise KeyError(name)
+
+    def room_names(self) -> dict[str, str]:
+        """Every room surface form (name or alias) -> room type name."""
+        table: dict[str, str] = {}
+        for room in self.rooms:
+            for surface in (room.name, *room.aliases):
+                table[" ".join(tokenize(surface))] = room.name
+        return table
+
+
+def _words(raw: Any, where: str) -> tuple[str, ...]:
+    if raw is None:
+        return ()
+    if not isinstance(raw, list) or not all(isinstance(item, str) and item.strip() for item in raw):
+        raise KnowledgeError(f"{where}: expected a list of non-empty strings, got {raw!r}")
+    return tuple(item.strip() for item in raw)
+
+
+_OBJECT_KEYS = {"name", "is_a", "attributes", "avoid", "wear", "default"}
+_CONTEXT_KEYS = {"name", "cues", "phrases", "objects", "room_hint", "categories"}
+
+
+def _parse_object(raw: Any, where: str, vocabulary: Vocabulary) -> ContextObject:
+    if not isinstance(raw, dict) or not isinstance(raw.get("name"), str):
+        raise KnowledgeError(f"{where}: expected a mapping with a 'name', got {raw!r}")
+    unknown = set(raw) - _OBJECT_KEYS
+    if unknown:
+        raise KnowledgeError(f"{where}: unknown keys {sorted(unknown)}")
+    canonical = vocabulary.lookup(raw["name"])
+    if canonical is None:
+        raise KnowledgeError(f"{where}.name: {raw['name']!r} is not in the vocabulary")
+    for flag in ("wear", "default"):
+        if flag in raw and not isinstance(raw[flag], bool):
+            raise KnowledgeError(f"{where}.{flag}: expected true/false, got {raw[flag]!r}")
+    return ContextObject(
+        name=canonical,
+        is_a=_words(raw.get("is_a"), f"{where}.is_a"),
+        attributes=_words(raw.get("attributes"), f"{where}.attributes"),
+        avoid=_words(raw.get("avoid"), f"{where}.avoid"),
+        wear=bool(raw.get("wear", False)),
+        default=bool(raw.get("default", True)),
+    )
+
+
+def _parse_context(raw: Any, where: str, vocabulary: Vocabulary, rooms: set[str]) -> Context:
+    if not isinstance(raw, dict) or not isinstance(raw.get("name"), str):
+        raise KnowledgeError(f"{where}: expected a mapping with a 'name', got {raw!r}")
+    unknown = set(raw) - _CONTEXT_KEYS
+    if unknown:
+        raise KnowledgeError(f"{where}: unknown keys {sorted(unknown)}")
+    where = f"{where} ({raw['name']})"
+    objects_raw = raw.get("objects")
+    if not isinstance(objects_raw, list) or not objects_raw:
+        raise KnowledgeError(f"{where}.objects: expected a non-empty list")
+    objects = tuple(
+        _parse_object(item, f"{where}.objects[{index}]", vocabulary) for index, item in enumerate(objects_raw)
+    )
+    if not any(obj.default for obj in objects):
+        raise KnowledgeError(f"{where}.objects: at least one object must be a default")
+    phrases = _words(raw.get("phrases"), f"{where}.phrases")
+    if not phrases:
+        raise KnowledgeError(f"{where}.phrases: at least one phrase is required")
+    room_hint = raw.get("room_hint")
+    if room_hint is not None and room_hint not in rooms:
+        raise KnowledgeError(f"{where}.room_hint: {room_hint!r} is not a room type")
+    return Context(
+        name=raw["name"],
+        cues=tuple(" ".join(tokenize(cue)) for cue in _words(raw.get("cues"), f"{where}.cues")),
+        phrases=phrases,
+        objects=objects,
+        room_hint=room_hint,
+        categories=tuple(" ".join(tokenize(c)) for c in _words(raw.get("categories"), f"{where}.categories")),
+    )
+
+
+def _parse_rooms(raw: Any, where: str) -> tuple[RoomType, ...]:
+    if not isinstance(raw, dict) or not raw:
+        raise KnowledgeError(f"{where}: expected a non-empty mapping of room types")
+    rooms = []
+    for name, spec in raw.items():
+        if not isinstance(spec, dict) or not isinstance(spec.get("description"), str):
+            raise KnowledgeError(f"{where}.{name}: expected a mapping with a 'description'")
+        rooms.append(RoomType(str(name), _words(spec.get("aliases"), f"{where}.{name}.aliases"), spec["description"]))
+    return tuple(rooms)
+
+
+def load_knowledge(
+    knowledge_path: Path = KNOWLEDGE_PATH, vocabulary_path: Path = VOCABULARY_PATH
+) -> KnowledgeBase:
+    """Load and check the vocabulary and the knowledge file.
+
+    Raises:
+        KnowledgeError: naming the file, the field path and the problem.
+    """
+    vocabulary = Vocabulary.from_lines(vocabulary_path.read_text().splitlines(), str(vocabulary_path))
+    raw = yaml.safe_load(knowledge_path.read_text())
+    source = str(knowledge_path)
+    if not isinstance(raw, dict) or set(raw) != {"rooms", "contexts"}:
+        raise KnowledgeError(f"{source}: expected exactly the top-level keys 'rooms' and 'contexts'")
+    rooms = _parse_rooms(raw["rooms"], f"{source}: rooms")
+    room_names = {room.name for room in rooms}
+    contexts_raw = raw["contexts"]
+    if not isinstance(contexts_raw, list):
+        raise KnowledgeError(f"{source}: contexts: expected a list")
+    contexts = tuple(
+        _parse_context(item, f"{source}: contexts[{index}]", vocabulary, room_names)
+        for index, item in enumerate(contexts_raw)
+    )
+    names = [context.name for context in contexts]
+    duplicates = sorted({name for name in names if names.count(name) > 1})
+    if duplicates:
+        raise KnowledgeError(f"{source}: duplicate context names {duplicates}")
+    _LOG.debug("loaded %d contexts, %d rooms, %d vocabulary names", len(contexts), len(rooms), len(vocabulary))
+    return KnowledgeBase(vocabulary, contexts, rooms)
+
+
+@lru_cache(maxsize=1)
+def default_knowledge() -> KnowledgeBase:
+    """The packaged knowledge base, loaded once per process."""
+    return load_knowledge()

@@ -1,0 +1,64 @@
+"""A whole exploration mission in the real simulator, on a small two-room scene."""
+
+import json
+
+import pytest
+import yaml
+
+from executive.runner import SimRunConfig, run_in_simulation
+
+SCENE = {
+    "name": "two_rooms",
+    "kind": "indoor",
+    "bounds": [0.0, 0.0, 8.0, 4.0],
+    "start": [1.0, 1.0, 0.0],
+    "walls": [[4.0, 0.0, 4.0, 1.5], [4.0, 2.7, 4.0, 4.0]],
+    "rooms": [{"name": "west", "box": [0.0, 0.0, 4.0, 4.0]}, {"name": "east", "box": [4.0, 0.0, 8.0, 4.0]}],
+    "furniture": [{"label": "table", "box": [6.0, 1.0, 7.0, 2.0], "height": 0.75, "color": "brown"}],
+    "objects": [
+        {"id": "mug_1", "label": "mug", "position": [6.5, 1.5], "size": [0.1, 0.1, 0.1], "color": "white"}
+    ],
+}
+
+
+@pytest.fixture
+def scene_file(tmp_path):
+    path = tmp_path / "two_rooms.yaml"
+    path.write_text(yaml.safe_dump(SCENE))
+    return path
+
+
+def test_exploration_run_covers_the_scene_and_writes_the_run_folder(tmp_path, scene_file) -> None:
+    out = tmp_path / "run"
+    output = run_in_simulation(
+        SimRunConfig(scene=str(scene_file), viz="rerun", out=out, cameras=False, time_limit_s=200.0, seed=3)
+    )
+    assert output.record.success, output.record.extra
+    assert output.coverage >= 0.95
+    assert output.record.time_s < 200.0 and output.record.path_length_m > 2.0
+    for name in ("episode.json", "events.jsonl", "reasoner_calls.jsonl", "recording.rrd", "map.png"):
+        assert (out / name).exists(), name
+    episode = json.loads((out / "episode.json").read_text())
+    assert episode["scene"] == "two_rooms" and episode["method"] == "frontier" and episode["seed"] == 3
+    assert episode["extra"]["coverage"] == pytest.approx(output.coverage, abs=1e-4)
+    events = [json.loads(line)["event"] for line in (out / "events.jsonl").read_text().splitlines()]
+    assert events[0] == "mission_started" and events[-1] == "mission_ended" and "path_planned" in events
+
+
+def test_same_seed_same_record(tmp_path, scene_file) -> None:
+    records = []
+    for name in ("a", "b"):
+        config = SimRunConfig(
+            scene=str(scene_file), viz="none", out=tmp_path / name, cameras=False, time_limit_s=60.0
+        )
+        record = run_in_simulation(config).record.to_json()
+        record.pop("wall_s")
+        records.append(record)
+    assert records[0] == records[1]
+
+
+def test_unknown_method_and_viz_are_rejected() -> None:
+    with pytest.raises(ValueError, match="not available yet"):
+        SimRunConfig(scene="apartment_1", method="warp-drive")
+    with pytest.raises(ValueError, match="viz must be one of"):
+        SimRunConfig(scene="apartment_1", viz="hologram")
