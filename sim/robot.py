@@ -1,0 +1,171 @@
+"""A kinematic unicycle robot in a :class:`sim.world.SimWorld`; implements ``trees.protocols.Robot``.
+
+The robot is a disc of ``profile.radius_m`` in the floor plane, driven along waypoint paths by
+``skills.following.PathFollower`` within the profile's speed and turn-rate limits. Motion is
+integrated in sub-steps no longer than :attr:`SimRobot.MAX_SUBSTEP_M`, each checked against the
+world's footprints, so even the thinnest wall is never tunnelled; a sub-step that would overlap
+an obstacle is not taken (the heading still turns) and the step counts as blocked.
+
+Frames: map frame, metres, yaw in radians CCW from +x.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+
+import numpy as np
+import numpy.typing as npt
+
+from memory.types import CameraFrame, LaserScan, Observation, Pose2D
+from sim.profiles import RobotProfile
+from sim.sensors import CAMERA_STANDOFF_M, Camera, Lidar
+from sim.world import GROUP_ROBOT, ROBOT_COLOR, SimWorld
+from skills.following import FollowerParams, PathFollower, VelocityCommand
+
+log = logging.getLogger(__name__)
+
+
+class SimRobot:
+    """The simulated robot: pose, path following, collision-checked motion and sensing.
+
+    Args:
+        world: the world the robot drives in (it adds its body cylinder there).
+        profile: footprint, limits and sensors.
+        start: initial pose, map frame.
+        follower: path-follower parameters; defaults to :class:`FollowerParams` capped at the
+            profile's speed and turn-rate limits.
+
+    Attributes:
+        blocked_steps: number of :meth:`step` calls in which a move was refused by a collision.
+        odometer_m: path length actually driven, metres.
+        last_command: the follower's latest command (``None`` before the first step on a path).
+    """
+
+    # Longest translation checked as one move, metres: far below wall thickness + robot diameter.
+    MAX_SUBSTEP_M = 0.05
+    # Longest rotation integrated as one arc, radians.
+    MAX_SUBSTEP_RAD = 0.1
+
+    def __init__(
+        self, world: SimWorld, profile: RobotProfile, start: Pose2D, follower: FollowerParams | None = None
+    ) -> None:
+        self.world = world
+        self.profile = profile
+        self.follower_params = follower or FollowerParams(
+            max_speed_mps=profile.max_speed_mps, max_turn_rate_rps=profile.max_turn_rate_rps
+        )
+        self._follower = PathFollower(self.follower_params)
+        self.lidar = Lidar(world, profile.lidar)
+        mount = profile.radius_m + CAMERA_STANDOFF_M
+        self.cameras = tuple(Camera(world, spec, mount) for spec in profile.cameras)
+        self.body = world.add_cylinder(profile.radius_m, profile.body_height_m, ROBOT_COLOR, GROUP_ROBOT)
+        self._path: npt.NDArray[np.float64] | None = None
+        self._scan_cache: tuple[Pose2D, LaserScan] | None = None
+        self.blocked_steps = 0
+        self.odometer_m = 0.0
+        self.last_command: VelocityCommand | None = None
+        self._pose = start
+        self.set_pose(start)
+        if world.disc_collides(start.x, start.y, profile.radius_m):
+            log.warning("robot starts overlapping an obstacle at (%.2f, %.2f)", start.x, start.y)
+
+    # ----------------------------------------------------------------- state
+    @property
+    def pose(self) -> Pose2D:
+        """Current pose, map frame."""
+        return self._pose
+
+    @property
+    def path(self) -> npt.NDArray[np.float64] | None:
+        """The path being followed (a copy), or ``None`` when idle."""
+        return None if self._path is None else self._path.copy()
+
+    @property
+    def is_following(self) -> bool:
+        """True while a path is being followed (False once done or stopped)."""
+        return self._path is not None
+
+    def set_pose(self, pose: Pose2D) -> None:
+        """Teleport the robot to ``pose`` (no collision check; used for starts and resets)."""
+        self._pose = Pose2D(float(pose.x), float(pose.y), _wrap(float(pose.yaw)))
+        self.world.place_body(self.body, pose.x, pose.y, self.profile.body_height_m / 2.0, pose.yaw)
+
+    # ----------------------------------------------------------------- Robot protocol
+    def observe(self) -> Observation:
+        """Pose, LiDAR scan and the camera frames due at the world's current time."""
+        t = self.world.time_s
+        pose = self._pose
+        frames: list[CameraFrame] = [cam.render(pose, t) for cam in self.cameras if cam.due(t)]
+        return Observation(t=t, pose=pose, scan=self._scan(pose), cameras=tuple(frames))
+
+    def follow_path(self, path: npt.NDArray[np.float64]) -> None:
+        """Start following ``path`` (``(N, 2)`` waypoints, metres, map frame); replaces any current path.
+
+        Raises:
+            ValueError: if ``path`` is not a non-empty finite ``(N, 2)`` array.
+        """
+        pts = np.array(path, dtype=np.float64)
+        if pts.ndim != 2 or pts.shape[1] != 2 or len(pts) == 0 or not np.isfinite(pts).all():
+            raise ValueError(f"path must be a non-empty finite (N, 2) array of metres, got shape {pts.shape}")
+        self._path = pts
+        self._follower.reset()
+        self.last_command = None
+
+    def stop(self) -> None:
+        """Stop now and drop the current path."""
+        self._path = None
+        self._follower.reset()
+
+    # ----------------------------------------------------------------- motion
+    def step(self, dt: float) -> None:
+        """Advance the robot's motion by ``dt`` seconds along the current path (no-op when idle)."""
+        if self._path is None or dt <= 0:
+            return
+        cmd = self._follower.command(self._pose, self._path)
+        self.last_command = cmd
+        if cmd.done:
+            self._path = None
+            return
+        v = min(max(cmd.v_mps, 0.0), self.profile.max_speed_mps)
+        omega = max(-self.profile.max_turn_rate_rps, min(self.profile.max_turn_rate_rps, cmd.omega_rps))
+        if self._drive(v, omega, dt):
+            self.blocked_steps += 1
+
+    def _drive(self, v: float, omega: float, dt: float) -> bool:
+        """Integrate ``(v, omega)`` for ``dt`` seconds in checked sub-steps; True if any was refused."""
+        n = max(
+            1, math.ceil(abs(v) * dt / self.MAX_SUBSTEP_M), math.ceil(abs(omega) * dt / self.MAX_SUBSTEP_RAD)
+        )
+        h = dt / n
+        x, y, yaw = self._pose.x, self._pose.y, self._pose.yaw
+        radius = self.profile.radius_m
+        clearance = self.world.clearance(x, y)
+        blocked = False
+        for _ in range(n):
+            if v > 0.0 and not blocked:
+                mid = yaw + 0.5 * omega * h  # midpoint heading: second-order accurate arcs
+                nx, ny = x + v * h * math.cos(mid), y + v * h * math.sin(mid)
+                new_clearance = self.world.clearance(nx, ny)
+                # A robot that starts overlapping may still move out of the overlap.
+                if new_clearance >= radius or new_clearance > clearance:
+                    self.odometer_m += math.hypot(nx - x, ny - y)
+                    x, y, clearance = nx, ny, new_clearance
+                else:
+                    blocked = True
+            yaw = _wrap(yaw + omega * h)
+        self._pose = Pose2D(x, y, yaw)
+        self.world.place_body(self.body, x, y, self.profile.body_height_m / 2.0, yaw)
+        return blocked
+
+    def _scan(self, pose: Pose2D) -> LaserScan:
+        # The executive observes every tick; a robot standing still sees the same static world.
+        if self._scan_cache is not None and self._scan_cache[0] == pose:
+            return self._scan_cache[1]
+        scan = self.lidar.scan(pose)
+        self._scan_cache = (pose, scan)
+        return scan
+
+
+def _wrap(angle: float) -> float:
+    return (angle + math.pi) % (2.0 * math.pi) - math.pi
