@@ -178,9 +178,14 @@ class MissionExecutive:
                 tick_ms.append(elapsed_ms)
                 if elapsed_ms > self.limits.overrun_warn_ms:
                     overruns += 1
-                    log.warning(
-                        "tick %d overran: %.1f ms > %.1f ms", ticks, elapsed_ms, self.limits.overrun_warn_ms
-                    )
+                    if overruns == 1 or overruns % 100 == 0:
+                        log.warning(
+                            "tick %d overran: %.1f ms > %.1f ms (%d overruns so far)",
+                            ticks,
+                            elapsed_ms,
+                            self.limits.overrun_warn_ms,
+                            overruns,
+                        )
                 status = tree.root.status
                 if status == Status.SUCCESS:
                     outcome = MissionOutcome.SUCCEEDED
