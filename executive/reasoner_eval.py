@@ -72,10 +72,18 @@ class EvalCase:
 def _expected(raw: Any, where: str) -> ExpectedTarget:
     if isinstance(raw, str):
         return ExpectedTarget(raw)
-    if isinstance(raw, dict) and isinstance(raw.get("name"), str) and set(raw) <= {"name", "attributes", "count"}:
+    if (
+        isinstance(raw, dict)
+        and isinstance(raw.get("name"), str)
+        and set(raw) <= {"name", "attributes", "count"}
+    ):
         attributes = raw.get("attributes", [])
         count = raw.get("count", 1)
-        if isinstance(attributes, list) and all(isinstance(a, str) for a in attributes) and isinstance(count, int):
+        if (
+            isinstance(attributes, list)
+            and all(isinstance(a, str) for a in attributes)
+            and isinstance(count, int)
+        ):
             return ExpectedTarget(raw["name"], tuple(attributes), count)
     raise EvalSetError(f"{where}: a target is a name or {{name, attributes, count}}, got {raw!r}")
 
@@ -160,7 +168,11 @@ class SetReport:
     def latency_ms(self) -> dict[str, float]:
         """Median and 95th percentile decomposition latency, milliseconds."""
         values = [result.latency_ms for result in self.results]
-        return {"median": statistics.median(values), "p95": float(np.percentile(values, 95)), "max": max(values)}
+        return {
+            "median": statistics.median(values),
+            "p95": float(np.percentile(values, 95)),
+            "max": max(values),
+        }
 
     def to_json(self) -> dict[str, Any]:
         """A JSON-ready summary with every result."""
@@ -256,7 +268,9 @@ def format_report(report: SetReport) -> str:
         lines.append("  failures:")
         for result in failures:
             lines.append(f"    - {result.instruction}")
-            lines.append(f"      expected {result.expected}, got {result.predicted}: {'; '.join(result.problems)}")
+            lines.append(
+                f"      expected {result.expected}, got {result.predicted}: {'; '.join(result.problems)}"
+            )
     return "\n".join(lines)
 
 
@@ -275,7 +289,9 @@ def main(argv: list[str] | None = None) -> int:
     """Command line entry point; returns the exit status."""
     os.environ.setdefault("OMP_NUM_THREADS", "1")
     os.environ.setdefault("HF_HUB_OFFLINE", "1")
-    parser = argparse.ArgumentParser(prog="python -m executive.reasoner_eval", description=__doc__.split("\n")[0])
+    parser = argparse.ArgumentParser(
+        prog="python -m executive.reasoner_eval", description=__doc__.split("\n")[0]
+    )
     parser.add_argument("--set", choices=[*SETS, "all"], default="all", help="which instruction set(s)")
     parser.add_argument("--json", type=Path, help="also write the full results to this file")
     args = parser.parse_args(argv)
@@ -285,7 +301,9 @@ def main(argv: list[str] | None = None) -> int:
     sys.stdout.write("\n\n".join(format_report(report) for report in reports.values()) + "\n")
     if args.json:
         args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps({name: report.to_json() for name, report in reports.items()}, indent=2))
+        args.json.write_text(
+            json.dumps({name: report.to_json() for name, report in reports.items()}, indent=2)
+        )
     return 0
 
 

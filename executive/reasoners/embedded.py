@@ -27,6 +27,7 @@ import logging
 from dataclasses import dataclass, field
 
 import numpy as np
+import numpy.typing as npt
 
 from executive.plan import GoToTask, MemorySummary, Plan, SubtaskEvent, Target, normalise_name
 from executive.reasoners.embeddings import Embedder, Vectors, cosine, shared_embedder
@@ -45,9 +46,14 @@ class EmbeddedReasonerParams:
 
     Attributes:
         context_threshold: a context is active when a clause is at least this similar to one of
-            its phrases.
-        secondary_margin: further contexts join the best one for an indefinite request when within
-            this similarity of it and active on their own.
+            its phrases (and its objects agree, see ``agreement_margin``).
+        weak_context_threshold: the most similar context is also active from this similarity on
+            when it leads the runner-up by ``context_margin``.
+        context_margin: lead over the runner-up context needed below ``context_threshold``.
+        agreement_margin: a context found by similarity is dropped when some vocabulary name is
+            more similar to the instruction than all the context's objects by more than this.
+        sure_context_threshold: from this similarity on a context is kept without that check
+            (the instruction all but quotes one of its phrases).
         synonym_threshold: an unknown noun is replaced by the nearest vocabulary name at or above this.
         retrieval_threshold: minimum similarity of a vocabulary name retrieved for an unknown concept.
         retrieval_margin: further names are retrieved when within this similarity of the best one.
@@ -57,9 +63,12 @@ class EmbeddedReasonerParams:
     """
 
     context_threshold: float = 0.55
-    secondary_margin: float = 0.03
+    weak_context_threshold: float = 0.45
+    context_margin: float = 0.08
+    agreement_margin: float = 0.10
+    sure_context_threshold: float = 0.62
     synonym_threshold: float = 0.82
-    retrieval_threshold: float = 0.40
+    retrieval_threshold: float = 0.30
     retrieval_margin: float = 0.03
     retrieval_max: int = 2
     verify_threshold: float = 0.45
@@ -141,6 +150,7 @@ class EmbeddedReasoner:
         self._room_bank = self.embedder.encode_bank([room.description for room in self.knowledge.rooms])
         self._context_index = np.asarray(self._context_rows)
         self._surface_index = np.asarray(self._surface_rows)
+        self._name_index = {name: index for index, name in enumerate(vocabulary.names)}
 
     # --- Reasoner protocol ---------------------------------------------------------------------
 
@@ -148,9 +158,12 @@ class EmbeddedReasoner:
         """Targets and first subtasks for ``instruction`` (``feedback`` is ignored: answers are valid).
 
         Raises:
-            ReasonerError: no target could be derived from the instruction.
+            ReasonerError: the instruction is empty or no target could be derived from it.
         """
-        grounding = self.ground(instruction)
+        try:
+            grounding = self.ground(instruction)
+        except ValueError as error:  # an empty instruction
+            raise ReasonerError(str(error)) from error
         if not grounding.targets:
             raise ReasonerError(f"no target found in instruction {instruction!r}")
         subtasks = next_subtasks(grounding.targets, memory, grounding.room_hints)
@@ -188,12 +201,10 @@ class EmbeddedReasoner:
             return Verification(node_id=None, scores={}, reason="no candidates")
         scores = {candidate.node_id: self._match_score(target, candidate) for candidate in candidates}
         best = max(scores, key=lambda node: scores[node])
-        if scores[best] < self.params.verify_threshold:
-            return Verification(
-                node_id=None,
-                scores=scores,
-                reason=f"best candidate {best} scores {scores[best]:.2f} < {self.params.verify_threshold:.2f}",
-            )
+        threshold = self.params.verify_threshold
+        if scores[best] < threshold:
+            reason = f"best candidate {best} scores {scores[best]:.2f} < {threshold:.2f}"
+            return Verification(node_id=None, scores=scores, reason=reason)
         return Verification(node_id=best, scores=scores, reason=f"{best} matches {target.description!r} best")
 
     def label_room(self, object_labels: list[str]) -> str:
@@ -212,28 +223,45 @@ class EmbeddedReasoner:
     def ground(self, instruction: str) -> Grounding:
         """Targets, room hints and the trace for ``instruction`` (the decomposition without memory)."""
         parsed = self.parser.parse(instruction)
-        queries = list(dict.fromkeys([*parsed.clauses, parsed.text.lower()]))
+        clauses = list(parsed.clauses)
         unknown = [item.head for item in parsed.items if not item.indefinite and item.name is None]
-        vectors = self.embedder.encode(queries + unknown)
-        query_vectors, head_vectors = vectors[: len(queries)], vectors[len(queries) :]
-        contexts = self._match_contexts(parsed, query_vectors)
-        grounding = Grounding(contexts=contexts)
-        active = [match for match in contexts if match.cue or match.score >= self.params.context_threshold]
+        purpose = next((item.purpose for item in parsed.items if item.indefinite and item.purpose), "")
+        purpose = purpose or (parsed.purposes[0] if parsed.purposes else "")
+        # A template turns the purpose into an object description MiniLM can compare with names.
+        purpose_texts = [f"an object used {purpose}"] if purpose else []
+        vectors = self.embedder.encode(clauses + unknown + purpose_texts)
+        clause_vectors = vectors[: len(clauses)]
+        head_vectors = vectors[len(clauses) : len(clauses) + len(unknown)]
+        purpose_vectors = vectors[len(clauses) + len(unknown) :]
+        name_scores = self._name_scores(
+            np.vstack([clause_vectors, _mean_row(clause_vectors), purpose_vectors])
+        )
+        grounding = Grounding(contexts=self._match_contexts(parsed, clause_vectors))
+        active = self._active_contexts(grounding.contexts, name_scores, parsed)
         heads = dict(zip(unknown, head_vectors, strict=True))
-        indefinite = [item for item in parsed.items if item.indefinite]
         for item in parsed.items:
-            if not item.indefinite:
+            if not item.indefinite and not self._is_event(item):
                 self._ground_item(item, heads.get(item.head), active, parsed, grounding)
-        if indefinite or not parsed.items:
+        indefinite = [item for item in parsed.items if item.indefinite]
+        if indefinite or not grounding.targets:
+            single = bool(indefinite) and all(item.single and not item.wear for item in indefinite)
             wear = any(item.wear for item in indefinite)
+            purpose_scores = self._name_scores(purpose_vectors) if len(purpose_vectors) else name_scores
             if active:
-                self._ground_context(active, wear, parsed, grounding)
+                self._ground_context(active, wear, single, purpose_scores, parsed, grounding)
             else:
-                self._ground_unknown_concept(parsed, query_vectors, grounding)
+                self._ground_unknown_concept(parsed, name_scores, single, grounding)
         return grounding
 
-    def _match_contexts(self, parsed: ParsedInstruction, query_vectors: Vectors) -> list[ContextMatch]:
-        similarity = cosine(query_vectors, self._phrase_bank).max(axis=0)
+    def _name_scores(self, query_vectors: Vectors) -> npt.NDArray[np.float64]:
+        """Per vocabulary name: best cosine of any of its surfaces to any query."""
+        similarity = cosine(query_vectors, self._surface_bank).max(axis=0)
+        per_name = np.full(len(self.knowledge.vocabulary), -1.0)
+        np.maximum.at(per_name, self._surface_index, similarity)
+        return per_name
+
+    def _match_contexts(self, parsed: ParsedInstruction, clause_vectors: Vectors) -> list[ContextMatch]:
+        similarity = cosine(clause_vectors, self._phrase_bank).max(axis=0)
         best = np.full(len(self.knowledge.contexts), -1.0)
         np.maximum.at(best, self._context_index, similarity)
         words = list(parsed.tokens)
@@ -241,7 +269,43 @@ class EmbeddedReasoner:
         for index, context in enumerate(self.knowledge.contexts):
             cue = next((cue for cue in context.cues if _cue_present(cue, words, parsed)), None)
             matches.append(ContextMatch(context, float(best[index]), cue))
-        return sorted(matches, key=lambda match: -match.strength)
+        return sorted(matches, key=lambda match: (match.cue is None, -match.score))
+
+    def _active_contexts(
+        self, matches: list[ContextMatch], name_scores: npt.NDArray[np.float64], parsed: ParsedInstruction
+    ) -> list[ContextMatch]:
+        """Contexts the instruction evokes: by a cue word, or by similarity that the objects agree with."""
+        params = self.params
+        active = [match for match in matches if match.cue]
+        by_similarity = [match for match in matches if not match.cue]
+        best_name = float(np.max(self._without_incidental(name_scores, parsed)))
+        for rank, match in enumerate(by_similarity):
+            runner_up = by_similarity[rank + 1].score if rank + 1 < len(by_similarity) else -1.0
+            strong = match.score >= params.context_threshold
+            clear = rank == 0 and match.score >= params.weak_context_threshold
+            clear = clear and match.score - runner_up >= params.context_margin
+            if not (strong or clear):
+                continue
+            # A context whose objects are far less related to the instruction than some other
+            # vocabulary name is a near miss ("cut the hedge" is no lawn mowing).
+            object_score = max(
+                float(name_scores[self._name_index[obj.name]]) for obj in match.context.defaults
+            )
+            if (
+                match.score >= params.sure_context_threshold
+                or object_score >= best_name - params.agreement_margin
+            ):
+                active.append(match)
+        return active
+
+    def _is_event(self, item: ItemRequest) -> bool:
+        """An unknown head that names a situation, not an object ("a formal gala", "smoke coming")."""
+        if item.name is not None or self._category_context(item.head) is not None:
+            return False
+        words = item.head.split()
+        if any(word.endswith(("ing", "ed")) and word not in self.knowledge.vocabulary for word in words):
+            return True
+        return any(_cue_in_words(cue, words) for context in self.knowledge.contexts for cue in context.cues)
 
     def _ground_item(
         self,
@@ -261,7 +325,12 @@ class EmbeddedReasoner:
                 )
             return
         name = item.name or self._synonym(head_vector) or item.head
-        refined = self._refine(name, active)
+        # A generic noun is itself evidence for a context that refines it ("coat" + showers ->
+        # rain), so refinement also considers contexts that are merely similar enough.
+        similar = [
+            m for m in grounding.contexts if m not in active and m.score >= self.params.weak_context_threshold
+        ]
+        refined = self._refine(name, active + similar)
         if refined is not None:
             obj, context = refined
             grounding.add(
@@ -277,13 +346,30 @@ class EmbeddedReasoner:
         )
 
     def _ground_context(
-        self, active: list[ContextMatch], wear: bool, parsed: ParsedInstruction, grounding: Grounding
+        self,
+        active: list[ContextMatch],
+        wear: bool,
+        single: bool,
+        purpose_scores: npt.NDArray[np.float64],
+        parsed: ParsedInstruction,
+        grounding: Grounding,
     ) -> None:
         primary = active[0]
+        if single:
+            # "something for sunburn": the one object of the context that fits the purpose best.
+            taken = {target.name for target in grounding.targets}
+            options = [obj for obj in primary.context.objects if obj.name not in taken] or list(
+                primary.context.objects
+            )
+            best = max(options, key=lambda obj: float(purpose_scores[self._name_index[obj.name]]))
+            grounding.add(
+                self._target(best, primary.context, (), 1),
+                parsed.room_hint or primary.context.room_hint,
+                f"{primary.context.name} -> {best.name} (fits the purpose best)",
+            )
+            return
         chosen = [primary] + [
-            match
-            for match in active[1:]
-            if match.cue and match.strength >= primary.strength - self.params.secondary_margin
+            match for match in active[1:] if match.cue and match.score >= self.params.context_threshold
         ]
         covered: set[str] = set()
         for match in chosen:
@@ -300,27 +386,46 @@ class EmbeddedReasoner:
                     f"{match.context.name} ({why}) -> {obj.name}",
                 )
 
+    def _without_incidental(
+        self, name_scores: npt.NDArray[np.float64], parsed: ParsedInstruction
+    ) -> npt.NDArray[np.float64]:
+        """Scores with the merely mentioned objects, and kinds of them, taken out."""
+        scores = name_scores.copy()
+        heads = {name.split()[-1] for name in parsed.incidental}
+        for index, name in enumerate(self.knowledge.vocabulary.names):
+            if name in parsed.incidental or name.split()[-1] in heads:
+                scores[index] = -1.0
+        return scores
+
     def _ground_unknown_concept(
-        self, parsed: ParsedInstruction, query_vectors: Vectors, grounding: Grounding
+        self,
+        parsed: ParsedInstruction,
+        name_scores: npt.NDArray[np.float64],
+        single: bool,
+        grounding: Grounding,
     ) -> None:
         vocabulary = self.knowledge.vocabulary
-        similarity = cosine(query_vectors, self._surface_bank).max(axis=0)
-        per_name = np.full(len(vocabulary), -1.0)
-        np.maximum.at(per_name, self._surface_index, similarity)
-        excluded = {vocabulary.names.index(name) for name in parsed.incidental if name in vocabulary.names}
-        excluded |= {vocabulary.names.index(t.name) for t in grounding.targets if t.name in vocabulary.names}
-        for index in excluded:
-            per_name[index] = -1.0
-        order = np.argsort(-per_name)
-        best = float(per_name[order[0]])
+        scores = self._without_incidental(name_scores, parsed)
+        for target in grounding.targets:
+            if target.name in self._name_index:
+                scores[self._name_index[target.name]] = -1.0
+        order = np.argsort(-scores)
+        best = float(scores[order[0]])
         if best < self.params.retrieval_threshold:
-            grounding.notes.append(f"no context and no vocabulary name above {self.params.retrieval_threshold}")
+            grounding.notes.append(
+                f"no context and no vocabulary name above {self.params.retrieval_threshold}"
+            )
             return
-        for index in order[: self.params.retrieval_max]:
-            score = float(per_name[index])
-            if score < best - self.params.retrieval_margin:
+        limit = 1 if single else self.params.retrieval_max
+        heads: set[str] = set()
+        for index in order[: 4 * limit]:
+            score = float(scores[index])
+            if score < best - self.params.retrieval_margin or len(heads) >= limit:
                 break
             name = vocabulary.names[int(index)]
+            if name.split()[-1] in heads:
+                continue  # "wall clock" adds nothing to "clock"
+            heads.add(name.split()[-1])
             grounding.add(
                 self._plain_target(name, (), 1, need="inferred"),
                 parsed.room_hint,
@@ -354,7 +459,9 @@ class EmbeddedReasoner:
         return None
 
     def _prompts(self, name: str, attributes: tuple[str, ...] | list[str]) -> list[str]:
-        surfaces = list(self.knowledge.vocabulary.surfaces(name)) if name in self.knowledge.vocabulary else [name]
+        surfaces = (
+            list(self.knowledge.vocabulary.surfaces(name)) if name in self.knowledge.vocabulary else [name]
+        )
         prompts = [" ".join([*attributes, name])] if attributes else []
         prompts += surfaces
         return list(dict.fromkeys(prompts))[: self.params.max_prompts]
@@ -372,7 +479,9 @@ class EmbeddedReasoner:
             count=count,
         )
 
-    def _plain_target(self, name: str, attributes: tuple[str, ...], count: int, need: str = "requested") -> Target:
+    def _plain_target(
+        self, name: str, attributes: tuple[str, ...], count: int, need: str = "requested"
+    ) -> Target:
         return Target(
             name=name,
             need=need,
@@ -384,7 +493,9 @@ class EmbeddedReasoner:
     def _match_score(self, target: Target, candidate: Candidate) -> float:
         text = candidate.caption or candidate.label
         look_alikes = list(target.avoid)
-        vectors = self.embedder.encode([text, candidate.label, target.description, *target.prompts, *look_alikes])
+        vectors = self.embedder.encode(
+            [text, candidate.label, target.description, *target.prompts, *look_alikes]
+        )
         caption, label, description = vectors[0], vectors[1], vectors[2]
         prompts = vectors[3 : 3 + len(target.prompts)]
         avoid = vectors[3 + len(target.prompts) :]
@@ -392,7 +503,8 @@ class EmbeddedReasoner:
         label_match = float(np.max(prompts @ label))
         words = set(tokenize(f"{candidate.caption} {candidate.label}"))
         attribute_share = (
-            sum(all(word in words for word in tokenize(attr)) for attr in target.attributes) / len(target.attributes)
+            sum(all(word in words for word in tokenize(attr)) for attr in target.attributes)
+            / len(target.attributes)
             if target.attributes
             else 1.0
         )
@@ -402,6 +514,21 @@ class EmbeddedReasoner:
             penalty = max(0.0, closest_look_alike - float(np.max(prompts @ caption)))
         score = 0.5 * caption_match + 0.25 * label_match + 0.25 * attribute_share - penalty
         return float(np.clip(score, 0.0, 1.0))
+
+
+def _mean_row(vectors: Vectors) -> Vectors:
+    """The normalised mean of unit rows, ``(1, D)``: the gist of several clauses together."""
+    mean = vectors.mean(axis=0, keepdims=True)
+    return np.asarray(mean / max(float(np.linalg.norm(mean)), 1e-12), dtype=np.float32)
+
+
+def _cue_in_words(cue: str, words: list[str]) -> bool:
+    cue_words = cue.split()
+    cue_key = key_of(cue_words)
+    return any(
+        key_of(words[start : start + len(cue_words)]) == cue_key
+        for start in range(len(words) - len(cue_words) + 1)
+    )
 
 
 def _cue_present(cue: str, words: list[str], parsed: ParsedInstruction) -> bool:

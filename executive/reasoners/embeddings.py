@@ -55,12 +55,15 @@ class EmbedderParams:
 
     Attributes:
         device: torch device for the model (``"cpu"``; unitless).
+        torch_threads: intra-op threads torch may use (count); 1 keeps a shared machine and
+            parallel test workers from oversubscribing the cores.
         batch_size: sentences per forward pass (count).
         memory_cache_size: texts whose vectors are kept in memory (count).
         disk_cache_dir: folder for cached text banks, or None to disable the disk cache.
     """
 
     device: str = "cpu"
+    torch_threads: int = 1
     batch_size: int = 64
     memory_cache_size: int = 8192
     disk_cache_dir: Path | None = field(default_factory=_default_cache_dir)
@@ -154,6 +157,37 @@ class Embedder:
             _LOG.warning("cannot write embedding cache %s: %s", path, error)
 
 
+class HashingEncoder:
+    """A deterministic **test double** for ``SentenceEncoder``: hashed character n-grams, no model.
+
+    Texts that share spelling get similar vectors; synonyms do not. It lets the embedded
+    reasoner's symbolic paths (cue words, refinement, replanning) be tested without torch.
+
+    Args:
+        dim: vector length (count).
+    """
+
+    def __init__(self, dim: int = 384) -> None:
+        self.dim = dim
+        self.calls = 0
+
+    def encode(self, sentences: list[str], **kwargs: Any) -> Any:
+        """``(len(sentences), dim)`` float32 vectors (not normalised; ``Embedder`` does that)."""
+        self.calls += 1
+        out = np.zeros((len(sentences), self.dim), dtype=np.float32)
+        for row, text in enumerate(sentences):
+            padded = f" {' '.join(text.lower().split())} "
+            for start in range(max(1, len(padded) - 2)):
+                digest = hashlib.blake2b(padded[start : start + 3].encode(), digest_size=8).digest()
+                out[row, int.from_bytes(digest[:4], "little") % self.dim] += 1.0 if digest[4] & 1 else -1.0
+        return out
+
+
+def hashing_embedder(dim: int = 384) -> Embedder:
+    """An ``Embedder`` over ``HashingEncoder`` with the disk cache off (for tests)."""
+    return Embedder(HashingEncoder(dim), f"hashing-{dim}", EmbedderParams(disk_cache_dir=None))
+
+
 def minilm_model_path() -> Path:
     """The folder of the packaged MiniLM model.
 
@@ -173,26 +207,78 @@ def minilm_model_path() -> Path:
     return path
 
 
-def load_minilm(params: EmbedderParams | None = None) -> Embedder:
-    """Load the packaged all-MiniLM-L6-v2 offline (seconds; do it once).
+class _DirectSentenceTransformer:
+    """Calls a ``SentenceTransformer``'s tokenizer and modules directly.
+
+    ``SentenceTransformer.encode`` costs ~15 ms of bookkeeping per call on one CPU thread, more
+    than the forward pass of a short instruction; the vectors are the same (the model's own
+    pooling and normalisation modules run).
+    """
+
+    def __init__(self, model: Any) -> None:
+        self._model = model
+
+    def encode(self, sentences: list[str], **kwargs: Any) -> Any:
+        import torch
+
+        batch_size = int(kwargs.get("batch_size", 64))
+        # Batches of similar length waste less padding.
+        order = sorted(range(len(sentences)), key=lambda index: len(sentences[index]))
+        result = np.empty((len(sentences), 0), dtype=np.float32)
+        with torch.inference_mode():
+            for first in range(0, len(order), batch_size):
+                chunk = order[first : first + batch_size]
+                features = self._model.preprocess([sentences[index] for index in chunk])
+                features = {
+                    name: value.to(self._model.device) if isinstance(value, torch.Tensor) else value
+                    for name, value in features.items()
+                }
+                vectors = self._model(features)["sentence_embedding"].float().cpu().numpy()
+                if result.shape[1] == 0:
+                    result = np.empty((len(sentences), vectors.shape[1]), dtype=np.float32)
+                result[chunk] = vectors
+        return result
+
+
+def load_minilm(params: EmbedderParams | None = None, model: Any = None) -> Embedder:
+    """Load the packaged all-MiniLM-L6-v2 offline (seconds; do it once per process).
+
+    Args:
+        params: device, threads, batching and caches.
+        model: an already loaded ``SentenceTransformer`` of the same model to share (another
+            component's), or None to load the packaged one.
 
     Raises:
-        EmbeddingUnavailableError: the model package or sentence-transformers is missing.
+        EmbeddingUnavailableError: the model package, its files or sentence-transformers are missing.
     """
     params = params or EmbedderParams()
+    if model is None:
+        model = _load_sentence_transformer(params)
+    return Embedder(_DirectSentenceTransformer(model), MODEL_ID, params)
+
+
+def _load_sentence_transformer(params: EmbedderParams) -> Any:
     path = minilm_model_path()
-    os.environ.setdefault("HF_HUB_OFFLINE", "1")
-    os.environ.setdefault("TRANSFORMERS_OFFLINE", "1")
+    # Offline by construction: the weights are on disk and the hub must never be asked.
+    os.environ["HF_HUB_OFFLINE"] = "1"
+    os.environ["TRANSFORMERS_OFFLINE"] = "1"
     os.environ.setdefault("TOKENIZERS_PARALLELISM", "false")
     try:
+        import torch
         from sentence_transformers import SentenceTransformer
         from transformers.utils import logging as transformers_logging
     except ImportError as error:
-        raise EmbeddingUnavailableError("sentence-transformers is not installed (the 'embed' extra)") from error
+        raise EmbeddingUnavailableError(
+            "sentence-transformers is not installed (the 'embed' extra)"
+        ) from error
+    torch.set_num_threads(params.torch_threads)
     transformers_logging.disable_progress_bar()
-    model = SentenceTransformer(str(path), device=params.device)
+    try:
+        model = SentenceTransformer(str(path), device=params.device)
+    except (OSError, ValueError, RuntimeError) as error:
+        raise EmbeddingUnavailableError(f"cannot load MiniLM from {path}: {error}") from error
     _LOG.info("loaded %s from %s on %s", MODEL_ID, path, params.device)
-    return Embedder(model, MODEL_ID, params)
+    return model
 
 
 @lru_cache(maxsize=1)

@@ -15,7 +15,7 @@ import re
 from dataclasses import dataclass
 
 from executive.reasoners.knowledge import Mention, Vocabulary
-from executive.reasoners.text import key_of, parse_count
+from executive.reasoners.text import parse_count
 
 _WORD = re.compile(r"[A-Za-z0-9]+(?:['\-][A-Za-z0-9]+)*|,")
 _CLAUSE_BREAK = re.compile(r"[.!?;:\n]+")
@@ -101,6 +101,9 @@ INDEFINITE = frozenset(
     }
 )  # fmt: skip
 _WEAR_WORDS = frozenset({"wear", "wearing", "dressed", "clothes", "clothing", "outfit", "attire", "garments"})
+_SINGLE = frozenset({"something", "anything", "thing", "item"})
+# "get the party ready", "get Rob dressed": the object is left to the context.
+_STATES = frozenset({"ready", "dressed", "prepared", "equipped"})
 # Evaluative modifiers: they ask for the context's choice, they do not describe the object.
 VAGUE = frozenset(
     {
@@ -144,8 +147,10 @@ class ItemRequest:
         attributes: descriptive modifiers kept for the target (``("tall", "white")``).
         count: how many are wanted (``"two chairs"`` -> 2).
         indefinite: True when the context must decide what the item is ("something to ...").
+        single: True for an indefinite item that asks for one thing ("something", "anything").
         wear: True when the item is to be worn ("something to wear", "get him dressed").
-        purpose: what an indefinite item is for (``"to measure the perimeter of a pipe"``).
+        purpose: what an indefinite item is for (``"to measure the perimeter of a pipe"``,
+            ``"for sunburn"``), ``""`` if not said.
     """
 
     text: str
@@ -154,6 +159,7 @@ class ItemRequest:
     attributes: tuple[str, ...] = ()
     count: int = 1
     indefinite: bool = False
+    single: bool = False
     wear: bool = False
     purpose: str = ""
 
@@ -170,6 +176,7 @@ class ParsedInstruction:
         tokens: all tokens (lower-case words and commas), for cue matching.
         mentions: vocabulary names found in ``tokens``.
         incidental: canonical names mentioned but not requested ("pipe" in "measure a pipe").
+        purposes: each clause's purpose phrase ("to play a round of tennis"), where it has one.
     """
 
     text: str
@@ -179,6 +186,7 @@ class ParsedInstruction:
     tokens: tuple[str, ...]
     mentions: tuple[Mention, ...]
     incidental: tuple[str, ...]
+    purposes: tuple[str, ...] = ()
 
     @property
     def has_specific_items(self) -> bool:
@@ -218,8 +226,12 @@ class InstructionParser:
         items: list[ItemRequest] = []
         requested_spans: list[tuple[int, int]] = []
         room_hint: str | None = None
+        purposes: list[str] = []
         for clause in clauses:
             tokens, raw = _words(clause)
+            purpose = purpose_phrase(tokens)
+            if purpose:
+                purposes.append(purpose)
             offset = len(all_tokens)
             mentions = self.vocabulary.mentions(tokens)
             clause_room = self._room_hint(tokens, mentions)
@@ -245,6 +257,7 @@ class InstructionParser:
             tokens=tuple(all_tokens),
             mentions=tuple(all_mentions),
             incidental=incidental,
+            purposes=tuple(purposes),
         )
 
     # --- rooms ---------------------------------------------------------------------------------
@@ -259,7 +272,7 @@ class InstructionParser:
     def _room_hint(self, tokens: list[str], mentions: list[Mention]) -> str | None:
         for index in range(len(tokens)):
             # A room must read as a place ("the garage", "in my bedroom"), not a verb ("study").
-            if index == 0 or tokens[index - 1] not in DETERMINERS | {"in", "into", "to", "at", "from"}:
+            if index == 0 or tokens[index - 1] not in DETERMINERS | {"in", "into", "at", "from"}:
                 continue
             found = self._room_at(tokens, index)
             if found is None:
@@ -278,7 +291,9 @@ class InstructionParser:
         for phrase, strictness in sorted(_TRIGGERS, key=lambda entry: -len(entry[0])):
             if tuple(tokens[index : index + len(phrase)]) != phrase:
                 continue
-            if strictness == 1 and (previous in DETERMINERS or tokens[index + len(phrase) : index + len(phrase) + 1] == ["to"]):
+            if strictness == 1 and (
+                previous in DETERMINERS or tokens[index + len(phrase) : index + len(phrase) + 1] == ["to"]
+            ):
                 continue  # "the need", "I need to measure" (a purpose, not an object)
             if strictness == 2 and previous not in _IMPERATIVE_START:
                 continue
@@ -353,10 +368,21 @@ class InstructionParser:
         text = " ".join(tokens[start:end])
         if index >= end:
             return None
-        if tokens[index] in INDEFINITE and not any(m.start == index and m.end > index + 1 for m in mentions):
-            purpose = " ".join(tokens[index + 1 : len(tokens)])
-            wear = tokens[index] in _WEAR_WORDS or any(word in _WEAR_WORDS for word in tokens[index + 1 :])
-            item = ItemRequest(text, None, "", count=count, indefinite=True, wear=wear, purpose=purpose)
+        in_name = any(m.start == index and m.end > index + 1 for m in mentions)
+        state = next((i for i in range(index, end) if tokens[i] in _STATES), None)
+        if (tokens[index] in INDEFINITE and not in_name) or state is not None:
+            rest = tokens[index + 1 :] if state is None else [*tokens[index:state], *tokens[state + 1 :]]
+            wear = tokens[index] in _WEAR_WORDS or any(word in _WEAR_WORDS for word in rest)
+            item = ItemRequest(
+                text,
+                None,
+                "",
+                count=count,
+                indefinite=True,
+                single=state is None and tokens[index] in _SINGLE,
+                wear=wear,
+                purpose=purpose_phrase(rest),
+            )
             return item, (index, index + 1)  # nouns of the purpose stay incidental ("a pipe")
         head_end = index
         while head_end < end and (tokens[head_end] not in _CUT or _inside(head_end, mentions)):
@@ -375,7 +401,13 @@ class InstructionParser:
             modifiers = tokens[index : head_mention.start]
         else:
             name, head, modifiers = None, " ".join(words), []
-        attributes = [word for word in modifiers if word not in VAGUE and word not in DETERMINERS]
+        # Nouns before the head are containers or measures ("a bottle of shampoo"), not attributes.
+        nouns = {i for m in mentions for i in range(m.start, m.end)}
+        attributes = [
+            word
+            for position, word in enumerate(modifiers, start=index)
+            if word not in VAGUE and word not in DETERMINERS and position not in nouns
+        ]
         attributes += _tail_attributes(tokens[head_end:end], mentions, head_end)
         return (
             ItemRequest(text, name, head, tuple(dict.fromkeys(attributes)), count=count),
@@ -408,6 +440,13 @@ def _tail_attributes(tail: list[str], mentions: list[Mention], offset: int) -> l
     return found
 
 
-def mention_key(text: str) -> tuple[str, ...]:
-    """Matching key of a short phrase (singularised last word)."""
-    return key_of(text.split())
+def purpose_phrase(words: list[str]) -> str:
+    """The purpose in a clause, from its first "to" / "for": ``"to sew it back on"``, ``"for sunburn"``.
+
+    Returns ``""`` when the words state no purpose.
+    """
+    words = [word for word in words if word != ","]
+    for index, word in enumerate(words[:-1]):
+        if word in ("to", "for"):
+            return " ".join(words[index:])
+    return ""

@@ -280,7 +280,9 @@ def _parse_rooms(raw: Any, where: str) -> tuple[RoomType, ...]:
     for name, spec in raw.items():
         if not isinstance(spec, dict) or not isinstance(spec.get("description"), str):
             raise KnowledgeError(f"{where}.{name}: expected a mapping with a 'description'")
-        rooms.append(RoomType(str(name), _words(spec.get("aliases"), f"{where}.{name}.aliases"), spec["description"]))
+        rooms.append(
+            RoomType(str(name), _words(spec.get("aliases"), f"{where}.{name}.aliases"), spec["description"])
+        )
     return tuple(rooms)
 
 
@@ -310,7 +312,9 @@ def load_knowledge(
     duplicates = sorted({name for name in names if names.count(name) > 1})
     if duplicates:
         raise KnowledgeError(f"{source}: duplicate context names {duplicates}")
-    _LOG.debug("loaded %d contexts, %d rooms, %d vocabulary names", len(contexts), len(rooms), len(vocabulary))
+    _LOG.debug(
+        "loaded %d contexts, %d rooms, %d vocabulary names", len(contexts), len(rooms), len(vocabulary)
+    )
     return KnowledgeBase(vocabulary, contexts, rooms)
 
 

@@ -539,7 +539,7 @@ contexts:
     room_hint: bathroom
 
   - name: shower
-    cues: [shower, bath, bathe, wash hair, take a shower]
+    cues: [bathe, wash hair, take a shower, have a bath]
     phrases:
       - "I am going to take a shower"
       - "running a hot bath"

@@ -92,7 +92,9 @@ def next_subtasks(
         room_votes = [hints.get(normalise_name(target.name)) for target in exploring]
         room_hint = next((room for room in room_votes if room is not None), None)
         explores.append(
-            ExploreTask(prompts=prompts, for_targets=[target.name for target in exploring], room_hint=room_hint)
+            ExploreTask(
+                prompts=prompts, for_targets=[target.name for target in exploring], room_hint=room_hint
+            )
         )
     return go_tos + explores
 

@@ -1,0 +1,191 @@
+"""The embedded NeSy reasoner with real MiniLM embeddings (loaded once for this module)."""
+
+from __future__ import annotations
+
+import statistics
+import time
+
+import pytest
+
+from executive.plan import ExploreTask, GoToTask, MemoryObject, MemorySummary, Plan, SubtaskEvent
+from executive.reasoners.embedded import EmbeddedReasoner
+from executive.reasoners.embeddings import shared_embedder
+from executive.reasoners.protocol import Candidate, Reasoner, ReasonerError
+
+EMPTY = MemorySummary()
+
+
+@pytest.fixture(scope="module")
+def reasoner() -> EmbeddedReasoner:
+    return EmbeddedReasoner(embedder=shared_embedder())
+
+
+def _names(plan: Plan) -> set[str]:
+    return {target.name for target in plan.targets}
+
+
+def test_it_is_a_reasoner(reasoner: EmbeddedReasoner) -> None:
+    assert isinstance(reasoner, Reasoner)
+
+
+def test_the_paper_example_refines_each_requested_item(reasoner: EmbeddedReasoner) -> None:
+    plan = reasoner.decompose(
+        "Today's weather report indicates rain. Help Rob find an umbrella, an appropriate jacket, and shoes.",
+        EMPTY,
+    )
+    assert [target.name for target in plan.targets] == ["umbrella", "rain jacket", "rain boots"]
+    boots = plan.target("rain boots")
+    assert boots.need == "rain"
+    assert {"waterproof", "rubber"} <= set(boots.attributes)
+    assert "sneakers" in boots.avoid
+    assert plan.target("rain jacket").prompts[:2] == ["rain jacket", "raincoat"]
+    (explore,) = plan.subtasks
+    assert isinstance(explore, ExploreTask)
+    assert explore.for_targets == ["umbrella", "rain jacket", "rain boots"]
+
+
+def test_hierarchical_search_expands_tools_in_the_garage(reasoner: EmbeddedReasoner) -> None:
+    plan = reasoner.decompose("Check the garage for tools.", EMPTY)
+    assert _names(plan) == {"hammer", "wrench", "screwdriver", "measuring tape"}
+    assert isinstance(plan.subtasks[0], ExploreTask)
+    assert plan.subtasks[0].room_hint == "garage"
+
+
+def test_implicit_semantics(reasoner: EmbeddedReasoner) -> None:
+    tape = reasoner.decompose("Find something to measure the perimeter of a pipe.", EMPTY)
+    assert _names(tape) == {"measuring tape"}
+    assert "ruler" in tape.targets[0].avoid
+    assert _names(
+        reasoner.decompose("Rob is attending a black-tie party tonight; help him get dressed.", EMPTY)
+    ) == {
+        "suit",
+        "dress shoes",
+        "bow tie",
+    }
+    sunburn = reasoner.decompose("We are at the beach; find a towel and something for sunburn.", EMPTY)
+    assert _names(sunburn) == {"beach towel", "sunscreen"}  # "something" asks for one object
+
+
+def test_uncommon_descriptions_keep_their_attributes(reasoner: EmbeddedReasoner) -> None:
+    plan = reasoner.decompose("Find the tall white trash bin.", EMPTY)
+    (bin_,) = plan.targets
+    assert bin_.name == "trash bin"
+    assert bin_.attributes == ["tall", "white"]
+    assert bin_.prompts[0] == "tall white trash bin"
+
+
+def test_open_vocabulary_targets(reasoner: EmbeddedReasoner) -> None:
+    assert _names(reasoner.decompose("Find Anna a flux capacitor.", EMPTY)) == {"flux capacitor"}
+    # No KB context: the vocabulary answers, minus what the instruction merely mentions.
+    hedge = reasoner.decompose("I want to cut the hedge.", EMPTY)
+    assert _names(hedge) == {"hedge trimmer"}
+    assert hedge.targets[0].need == "inferred"
+
+
+@pytest.mark.parametrize(
+    ("instruction", "context", "target"),
+    [
+        ("The forecast calls for showers all afternoon; find Rob a coat.", "rain", "rain jacket"),
+        ("It's bitterly chilly outside today, find me a coat.", "cold weather", "winter coat"),
+        ("The boss is coming over for a fancy dinner, make Rob look presentable.", "black-tie event", "suit"),
+        ("He sliced his thumb open while chopping onions.", "first aid", "first aid kit"),
+        ("The lawn looks shaggy and untidy.", "lawn mowing", "lawn mower"),
+        ("I can't see a thing, the electricity just died.", "power outage", "flashlight"),
+    ],
+)
+def test_unseen_phrasings_reach_the_right_context(
+    reasoner: EmbeddedReasoner, instruction: str, context: str, target: str
+) -> None:
+    grounding = reasoner.ground(instruction)
+    best = grounding.contexts[0]
+    assert best.context.name == context
+    assert best.cue is None  # reached by similarity, no cue word of the KB
+    assert target in {t.name for t in grounding.targets}
+
+
+def test_existing_candidates_become_go_to_in_the_first_plan(reasoner: EmbeddedReasoner) -> None:
+    memory = MemorySummary(
+        objects=[
+            MemoryObject(
+                node_id="u1", label="umbrella", confidence=0.8, position=[1.0, 1.0], best_view_pose=[0, 1, 0]
+            ),
+        ]
+    )
+    plan = reasoner.decompose("Find an umbrella and a laptop.", memory)
+    assert isinstance(plan.subtasks[0], GoToTask)
+    assert plan.subtasks[0].node_id == "u1" and plan.subtasks[0].pose == [0.0, 1.0, 0.0]
+    event = SubtaskEvent(subtask=plan.subtasks[0], outcome="failed", reason="no path")
+    after = reasoner.replan("Find an umbrella and a laptop.", plan, memory, event)
+    assert [task.kind for task in after.subtasks] == ["explore"]  # the failed node is skipped
+
+
+def test_an_empty_instruction_is_a_reasoner_error(reasoner: EmbeddedReasoner) -> None:
+    with pytest.raises(ReasonerError, match="empty instruction"):
+        reasoner.decompose("  ?! ", EMPTY)
+
+
+def test_verify_picks_the_caption_that_matches_among_look_alikes(reasoner: EmbeddedReasoner) -> None:
+    boots = reasoner.decompose("It is raining, find my shoes.", EMPTY).target("rain boots")
+    candidates = [
+        Candidate(node_id="sneakers", label="rain boots", caption="white canvas sneakers", confidence=0.9),
+        Candidate(
+            node_id="boots", label="rain boots", caption="yellow rubber waterproof rain boots", confidence=0.6
+        ),
+    ]
+    verdict = reasoner.verify(boots, candidates)
+    assert verdict.node_id == "boots"
+    assert verdict.scores["boots"] > verdict.scores["sneakers"] + 0.3
+    alone = reasoner.verify(boots, candidates[:1])
+    assert alone.node_id is None and 0.0 <= alone.scores["sneakers"] < reasoner.params.verify_threshold
+    assert reasoner.verify(boots, []).node_id is None
+
+
+def test_verify_weighs_the_attributes_that_matter(reasoner: EmbeddedReasoner) -> None:
+    suit = reasoner.decompose("There's a formal gala tonight; find Rob a jacket.", EMPTY).target("suit")
+    assert "formal" in suit.attributes
+    verdict = reasoner.verify(
+        suit,
+        [
+            Candidate(node_id="hoodie", label="suit", caption="grey cotton hoodie, casual", confidence=0.8),
+            Candidate(node_id="suit", label="suit", caption="black formal wool suit jacket", confidence=0.5),
+        ],
+    )
+    assert verdict.node_id == "suit"
+
+
+@pytest.mark.parametrize(
+    ("labels", "room"),
+    [
+        (["stove", "refrigerator", "sink"], "kitchen"),
+        (["bed", "pillow", "wardrobe"], "bedroom"),
+        (["toilet", "towel", "shampoo"], "bathroom"),
+        (["car", "workbench", "hammer"], "garage"),
+        (["sofa", "television", "rug"], "living room"),
+    ],
+)
+def test_label_room(reasoner: EmbeddedReasoner, labels: list[str], room: str) -> None:
+    assert reasoner.label_room(labels) == room
+
+
+def test_label_room_without_objects(reasoner: EmbeddedReasoner) -> None:
+    assert reasoner.label_room([]) == "unknown"
+
+
+def test_decomposition_takes_at_most_50_ms(reasoner: EmbeddedReasoner) -> None:
+    instructions = [
+        "Today's weather report indicates rain. Help Rob find an umbrella, an appropriate jacket, and shoes.",
+        "Check the garage for tools.",
+        "Find something to measure the perimeter of a pipe.",
+        "There seems to be a man in white, find him.",
+        "Grandpa is flying abroad on holiday tomorrow; find what he needs for the trip.",
+        "I want to cut the hedge.",
+    ]
+    best_of_three = []
+    for instruction in instructions:
+        times = []
+        for _ in range(3):  # best of three: the machine is shared, the code is not slower
+            start = time.perf_counter()
+            reasoner.decompose(instruction, EMPTY)
+            times.append((time.perf_counter() - start) * 1000.0)
+        best_of_three.append(min(times))
+    assert statistics.median(best_of_three) <= 50.0, best_of_three

@@ -1,0 +1,188 @@
+"""The vocabulary and knowledge base: loading, checks, and what each context maps to."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from executive.reasoners.knowledge import (
+    KnowledgeBase,
+    KnowledgeError,
+    Vocabulary,
+    default_knowledge,
+    load_knowledge,
+)
+from executive.reasoners.text import tokenize
+
+
+@pytest.fixture(scope="module")
+def kb() -> KnowledgeBase:
+    return default_knowledge()
+
+
+def test_sizes(kb: KnowledgeBase) -> None:
+    assert len(kb.vocabulary) >= 1000
+    assert len(kb.contexts) >= 40
+    assert len(kb.rooms) >= 20
+
+
+def test_every_kb_object_is_a_canonical_vocabulary_name(kb: KnowledgeBase) -> None:
+    names = set(kb.vocabulary.names)
+    room_types = {room.name for room in kb.rooms}
+    for context in kb.contexts:
+        assert context.defaults, context.name
+        assert context.room_hint is None or context.room_hint in room_types
+        for obj in context.objects:
+            assert obj.name in names, (context.name, obj.name)
+
+
+@pytest.mark.parametrize(
+    ("context", "objects"),
+    [
+        ("rain", {"umbrella", "rain jacket", "rain boots"}),
+        ("cold weather", {"winter coat", "scarf", "winter gloves"}),
+        ("black-tie event", {"suit", "dress shoes", "bow tie"}),
+        ("beach", {"swimsuit", "beach towel", "sunscreen"}),
+        ("gardening", {"gardening gloves", "trowel", "watering can"}),
+        ("cooking", {"frying pan", "spatula", "cutting board"}),
+        ("baking", {"mixing bowl", "whisk", "baking tray"}),
+        ("garage tools", {"hammer", "wrench", "screwdriver", "measuring tape"}),
+        ("measuring round objects", {"measuring tape"}),
+        ("first aid", {"first aid kit"}),
+        ("fire", {"fire extinguisher"}),
+        ("bedtime", {"pillow", "blanket"}),
+        ("workout", {"dumbbells", "yoga mat", "water bottle"}),
+        ("sweeping", {"broom", "dustpan"}),
+        ("reading", {"book", "reading glasses"}),
+    ],
+)
+def test_context_defaults(kb: KnowledgeBase, context: str, objects: set[str]) -> None:
+    assert {obj.name for obj in kb.context(context).defaults} == objects
+
+
+def test_hierarchical_and_look_alike_knowledge(kb: KnowledgeBase) -> None:
+    tools = kb.context("garage tools")
+    assert tools.room_hint == "garage"
+    assert "tools" in tools.categories
+    tape = kb.context("measuring round objects").objects[0]
+    assert "ruler" in tape.avoid
+    boots = next(obj for obj in kb.context("rain").objects if obj.name == "rain boots")
+    assert {"shoes", "footwear"} <= set(boots.is_a)
+    assert "sneakers" in boots.avoid
+    assert "waterproof" in boots.attributes
+
+
+def test_unseen_concepts_stay_out_of_the_kb(kb: KnowledgeBase) -> None:
+    # The unseen evaluation set must remain unseen: none of its answers is a KB object or cue.
+    unseen_answers = {
+        "corkscrew", "needle", "thread", "ladder", "bicycle pump", "telescope", "mousetrap", "blender",
+        "yarn", "knitting needles", "chessboard", "bouquet", "greeting card", "forklift", "fire hydrant",
+        "clothes hanger", "lint roller", "photo album", "folding chair", "tennis racket", "tennis ball",
+        "kite", "candle", "camera", "ladle",
+    }  # fmt: skip
+    kb_objects = {obj.name for context in kb.contexts for obj in context.objects}
+    assert not kb_objects & unseen_answers
+    kb_words = {
+        word
+        for context in kb.contexts
+        for text in (*context.cues, *context.phrases)
+        for word in tokenize(text)
+    }
+    assert not kb_words & {
+        "corked",
+        "sew",
+        "knit",
+        "telescope",
+        "moon",
+        "smoothie",
+        "blend",
+        "chess",
+        "kite",
+        "ladle",
+    }
+
+
+def test_vocabulary_lookup() -> None:
+    vocabulary = Vocabulary.from_lines(
+        ["# comment", "rain jacket | raincoat", "eyeglasses | glasses", "glass | tumbler", "shorts", "chair"]
+    )
+    assert vocabulary.lookup("Raincoat") == "rain jacket"
+    assert vocabulary.lookup("rain jackets") == "rain jacket"
+    assert vocabulary.lookup("chairs") == "chair"
+    assert vocabulary.lookup("glasses") == "eyeglasses"  # exact form beats the singular "glass"
+    assert vocabulary.lookup("glass") == "glass"
+    assert vocabulary.lookup("short") is None  # an adjective is no garment
+    assert vocabulary.canonical("Flux  Capacitor") == "flux capacitor"
+    assert vocabulary.surfaces("rain jacket") == ("rain jacket", "raincoat")
+
+
+def test_mentions_take_the_longest_name(kb: KnowledgeBase) -> None:
+    tokens = tokenize("look for the short red fire hydrant and two folding chairs")
+    mentions = kb.vocabulary.mentions(tokens)
+    assert [(m.canonical, tokens[m.start : m.end]) for m in mentions] == [
+        ("fire hydrant", ["fire", "hydrant"]),
+        ("folding chair", ["folding", "chairs"]),
+    ]
+
+
+def test_duplicate_vocabulary_names_are_rejected() -> None:
+    with pytest.raises(KnowledgeError, match=r"vocab:2: 'brolly' already names 'umbrella'"):
+        Vocabulary.from_lines(["umbrella | brolly", "parasol | brolly"], "vocab")
+
+
+_VOCAB = "umbrella\nrain boots\nhammer\n"
+_ROOMS = "rooms:\n  garage: {aliases: [], description: a garage}\n"
+
+
+def _load(tmp_path: Path, contexts: str) -> KnowledgeBase:
+    (tmp_path / "v.txt").write_text(_VOCAB)
+    (tmp_path / "k.yaml").write_text(_ROOMS + contexts)
+    return load_knowledge(tmp_path / "k.yaml", tmp_path / "v.txt")
+
+
+def test_a_small_knowledge_file_loads(tmp_path: Path) -> None:
+    kb = _load(
+        tmp_path,
+        "contexts:\n  - {name: rain, cues: [rain], phrases: [it rains], objects: [{name: Umbrella}],"
+        " room_hint: garage}\n",
+    )
+    assert kb.context("rain").objects[0].name == "umbrella"
+    assert kb.room_names() == {"garage": "garage"}
+
+
+@pytest.mark.parametrize(
+    ("contexts", "message"),
+    [
+        (
+            "contexts:\n  - {name: rain, phrases: [x], objects: [{name: kite}]}\n",
+            r"objects\[0\]\.name: 'kite' is not in",
+        ),
+        (
+            "contexts:\n  - {name: rain, phrases: [x], objects: [{name: umbrella}], colour: red}\n",
+            "unknown keys",
+        ),
+        (
+            "contexts:\n  - {name: rain, phrases: [x], objects: [{name: umbrella}], room_hint: moon}\n",
+            "not a room type",
+        ),
+        ("contexts:\n  - {name: rain, objects: [{name: umbrella}]}\n", "phrases: at least one"),
+        (
+            "contexts:\n  - {name: rain, phrases: [x], objects: [{name: umbrella, default: false}]}\n",
+            "at least one object",
+        ),
+        (
+            "contexts:\n  - {name: rain, phrases: [x], objects: [{name: umbrella, wear: 1}]}\n",
+            r"wear: expected true/false",
+        ),
+        (
+            "contexts:\n  - {name: a, phrases: [x], objects: [{name: hammer}]}\n"
+            "  - {name: a, phrases: [y], objects: [{name: hammer}]}\n",
+            "duplicate context names",
+        ),
+    ],
+)
+def test_malformed_knowledge_names_file_and_field(tmp_path: Path, contexts: str, message: str) -> None:
+    with pytest.raises(KnowledgeError, match=message) as caught:
+        _load(tmp_path, contexts)
+    assert "k.yaml" in str(caught.value)

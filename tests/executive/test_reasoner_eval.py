@@ -1,0 +1,135 @@
+"""The reasoner evaluation: set files, scoring rules, and the accuracy thresholds on both sets."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from executive import reasoner_eval
+from executive.plan import ExploreTask, Plan, Target
+from executive.reasoner_eval import (
+    SETS,
+    EvalCase,
+    EvalSetError,
+    ExpectedTarget,
+    SetReport,
+    format_report,
+    load_cases,
+    score_case,
+)
+from executive.reasoners.embedded import EmbeddedReasoner
+from executive.reasoners.embeddings import shared_embedder
+from executive.reasoners.knowledge import default_knowledge
+
+# Measured with `python -m executive.reasoner_eval`: seen 49/49 = 1.000, unseen 13/21 = 0.619.
+UNSEEN_MEASURED = 13 / 21
+MARGIN = 0.05
+
+
+def _plan(*targets: Target, room_hint: str | None = None) -> Plan:
+    names = [target.name for target in targets]
+    return Plan(
+        targets=list(targets), subtasks=[ExploreTask(prompts=names, for_targets=names, room_hint=room_hint)]
+    )
+
+
+def test_the_sets_are_big_enough_and_well_formed() -> None:
+    seen, unseen = load_cases(SETS["seen"]), load_cases(SETS["unseen"])
+    assert len(seen) >= 40
+    assert len(unseen) >= 15
+    assert {case.kind for case in seen} == set(reasoner_eval.KINDS)
+    assert not {case.instruction for case in seen} & {case.instruction for case in unseen}
+
+
+def test_a_malformed_set_names_the_entry(tmp_path: Path) -> None:
+    path = tmp_path / "bad.yaml"
+    path.write_text("instructions:\n  - {instruction: find it, kind: magic, targets: [x]}\n")
+    with pytest.raises(EvalSetError, match=r"bad.yaml: instructions\[0\].kind"):
+        load_cases(path)
+    path.write_text("instructions:\n  - {instruction: find it, kind: implicit, targets: [{label: x}]}\n")
+    with pytest.raises(EvalSetError, match="a target is a name or"):
+        load_cases(path)
+
+
+def test_scoring_canonicalises_synonyms_and_checks_attributes_and_counts() -> None:
+    vocabulary = default_knowledge().vocabulary
+    case = EvalCase(
+        "x",
+        "description",
+        (
+            ExpectedTarget("rain jacket"),
+            ExpectedTarget("trash bin", ("tall", "white")),
+            ExpectedTarget("mug", (), 2),
+        ),
+        "kitchen",
+    )
+    good = _plan(
+        Target(name="raincoat", prompts=["raincoat"]),
+        Target(name="garbage can", prompts=["garbage can"], attributes=["Tall", "white", "metal"]),
+        Target(name="mugs", prompts=["mug"], count=2),
+        room_hint="kitchen",
+    )
+    result = score_case(case, good, vocabulary, 3.0)
+    assert result.correct and result.true_positives == 3
+    assert result.room_hint_predicted == "kitchen"
+    bad = _plan(
+        Target(name="rain jacket", prompts=["x"]),
+        Target(name="trash bin", prompts=["x"], attributes=["white"]),
+        Target(name="mug", prompts=["x"]),
+        Target(name="umbrella", prompts=["x"]),
+    )
+    problems = score_case(case, bad, vocabulary, 3.0).problems
+    assert problems == [
+        "extra ['umbrella']",
+        "trash bin: attributes ['tall'] lost (have ['white'])",
+        "mug: count 1 != 2",
+    ]
+
+
+def test_report_metrics_by_hand() -> None:
+    vocabulary = default_knowledge().vocabulary
+    cases = [
+        EvalCase("a", "implicit", (ExpectedTarget("umbrella"),)),
+        EvalCase("b", "count", (ExpectedTarget("mug"),)),
+    ]
+    report = SetReport("hand")
+    report.results.append(
+        score_case(cases[0], _plan(Target(name="umbrella", prompts=["u"])), vocabulary, 10.0)
+    )
+    wrong = _plan(Target(name="cup", prompts=["c"]), Target(name="mug", prompts=["m"]))
+    report.results.append(score_case(cases[1], wrong, vocabulary, 30.0))
+    assert report.accuracy == 0.5
+    assert report.f1() == pytest.approx({"precision": 2 / 3, "recall": 1.0, "f1": 0.8})
+    assert report.per_kind() == {"implicit": {"n": 1, "accuracy": 1.0}, "count": {"n": 1, "accuracy": 0.0}}
+    assert report.latency_ms()["median"] == 20.0
+    assert "extra ['cup']" in format_report(report)
+
+
+@pytest.fixture(scope="module")
+def reports() -> dict[str, SetReport]:
+    return reasoner_eval.run(["seen", "unseen"], EmbeddedReasoner(embedder=shared_embedder()))
+
+
+def test_seen_accuracy_is_at_least_90_percent(reports: dict[str, SetReport]) -> None:
+    assert reports["seen"].accuracy >= 0.9, format_report(reports["seen"])
+
+
+def test_unseen_accuracy_holds_what_was_measured(reports: dict[str, SetReport]) -> None:
+    assert reports["unseen"].accuracy >= UNSEEN_MEASURED - MARGIN, format_report(reports["unseen"])
+
+
+def test_room_hints_are_found(reports: dict[str, SetReport]) -> None:
+    assert reports["seen"].room_hint_accuracy() == 1.0
+
+
+def test_the_command_prints_both_sets_and_writes_json(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = tmp_path / "eval.json"
+    assert reasoner_eval.main(["--set", "seen", "--json", str(out)]) == 0
+    printed = capsys.readouterr().out
+    assert "[seen] target-set accuracy" in printed and "decomposition latency" in printed
+    data = json.loads(out.read_text())
+    assert data["seen"]["n"] >= 40 and 0.0 <= data["seen"]["accuracy"] <= 1.0
