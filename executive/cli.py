@@ -12,7 +12,8 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
-from executive.runner import EXPLORATION_METHODS, VIZ_MODES, SimRunConfig, run_in_simulation
+from executive.methods import METHODS
+from executive.runner import VIZ_MODES, SimRunConfig, SimRunOutput, run_in_simulation
 from sim.profiles import UnknownProfileError
 from sim.scenes import SceneError
 
@@ -25,11 +26,17 @@ def _add_run(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     run.add_argument("--instruction", default="", help="the operator's instruction (exploration if empty)")
     run.add_argument("--targets", default="", help="comma-separated ground-truth targets, for scoring")
     run.add_argument("--robot", default="spot", choices=["spot", "rover"])
-    run.add_argument("--method", default="frontier", choices=list(EXPLORATION_METHODS))
+    run.add_argument(
+        "--method",
+        default=None,
+        choices=list(METHODS),
+        help="default: vlnav with an instruction, else frontier",
+    )
     run.add_argument("--reasoner", default="embedded", choices=["embedded"])
     run.add_argument("--viz", default="terminal", choices=list(VIZ_MODES))
     run.add_argument("--seed", type=int, default=0)
     run.add_argument("--time-limit", type=float, default=600.0, help="mission deadline, simulated seconds")
+    run.add_argument("--success-radius", type=float, default=1.5, help="report radius for --targets, metres")
     run.add_argument("--out", type=Path, default=None, help="run folder (default runs/<timestamp>/)")
     run.add_argument(
         "--no-cameras", action="store_true", help="LiDAR only (faster; exploration needs no camera)"
@@ -37,16 +44,13 @@ def _add_run(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
-    if args.instruction or args.targets:
-        print(
-            "vlnav run: instructions and targets need the task planner, which is not wired into "
-            "`vlnav run` yet; run without --instruction/--targets for an exploration mission",
-            file=sys.stderr,
-        )
-        return 2
+    targets = tuple(t.strip() for t in args.targets.split(",") if t.strip())
     config = SimRunConfig(
         scene=args.scene,
-        method=args.method,
+        instruction=args.instruction.strip(),
+        targets=targets,
+        success_radius_m=args.success_radius,
+        method=args.method or ("vlnav" if args.instruction.strip() else "frontier"),
         robot=args.robot,
         seed=args.seed,
         time_limit_s=args.time_limit,
@@ -56,6 +60,10 @@ def _cmd_run(args: argparse.Namespace) -> int:
     )
     output = run_in_simulation(config)
     rec = output.record
+    if config.instruction:
+        print(_mission_summary(output))
+        print(f"run folder: {output.run_dir}")
+        return 0 if rec.success or not targets else 1
     print(
         f"\n{rec.scene}: {output.result.outcome.value} in {rec.time_s:.1f} s simulated ({rec.wall_s:.1f} s wall) · "
         f"explored {output.explored_area_m2:.1f} m² · coverage {100 * output.coverage:.1f} % of the reachable "
@@ -63,6 +71,32 @@ def _cmd_run(args: argparse.Namespace) -> int:
     )
     print(f"run folder: {output.run_dir}")
     return 0 if rec.success else 1
+
+
+def _mission_summary(output: SimRunOutput) -> str:
+    rec = output.record
+    extra = rec.extra
+    lines = [
+        "",
+        f"{rec.scene} · {rec.method} · {output.result.outcome.value} in {rec.time_s:.1f} s simulated "
+        f"({rec.wall_s:.1f} s wall) · path {rec.path_length_m:.1f} m",
+        f"targets inferred: {', '.join(extra.get('targets', [])) or '-'}",
+    ]
+    for report in extra.get("reports", []):
+        lines.append(
+            f"  reported {report['target']!r}: {report['label']} ({report['node']}) at t={report['t']:.1f} s"
+        )
+    if rec.targets_total:
+        lines.append(
+            f"judged against the ground truth: {rec.targets_found}/{rec.targets_total} found, "
+            f"{rec.false_reports} false reports, success={rec.success}, SPL={rec.spl:.3f}, MTUR={rec.mtur:.3f}"
+            + (f", failure cause: {rec.failure_cause}" if rec.failure_cause else "")
+        )
+    lines.append(
+        f"replans {extra.get('replans', 0)}, subtree swaps {extra.get('subtree_swaps', 0)}, "
+        f"reasoner calls {rec.reasoner_calls}"
+    )
+    return "\n".join(lines)
 
 
 def _add_tree(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]

@@ -98,6 +98,33 @@ class TickObserver(Protocol):
         ...
 
 
+@dataclass(frozen=True)
+class MissionVerdict:
+    """A controller's decision to end the mission: the outcome and, unless it succeeded, why."""
+
+    outcome: MissionOutcome
+    failure_cause: str | None = None
+
+
+class MissionController(Protocol):
+    """Drives a mission above the tree: plans, swaps subtrees, decides when the mission is over.
+
+    Without a controller the mission ends when the root succeeds or fails.
+    """
+
+    def start(self, tree: py_trees.trees.BehaviourTree, ctx: MissionContext) -> None:
+        """Called once before the first tick (e.g. ask for the first plan)."""
+        ...
+
+    def after_tick(self, tree: py_trees.trees.BehaviourTree, ctx: MissionContext) -> MissionVerdict | None:
+        """Called after every tick; a verdict ends the mission."""
+        ...
+
+    def shutdown(self) -> None:
+        """Called once when the mission ends, whatever the reason (cancel pending work)."""
+        ...
+
+
 class MissionExecutive:
     """Runs one mission tree to completion on the mission clock.
 
@@ -112,15 +139,27 @@ class MissionExecutive:
         self._ctx: MissionContext | None = None
         self._tree: py_trees.trees.BehaviourTree | None = None
         self._observers: list[TickObserver] = []
+        self._controller: MissionController | None = None
 
     def setup(
         self,
         ctx: MissionContext,
         root: py_trees.behaviour.Behaviour,
         observers: list[TickObserver] | None = None,
+        controller: MissionController | None = None,
+        provided_keys: tuple[str, ...] = (),
     ) -> None:
-        """Bind the mission: checks the tree's blackboard contract, then sets every node up."""
-        check_blackboard_contract(root)
+        """Bind the mission: checks the tree's blackboard contract, then sets every node up.
+
+        Args:
+            ctx: the mission context.
+            root: the tree.
+            observers: tick observers (views, recorders).
+            controller: plans and swaps subtrees (see :class:`MissionController`).
+            provided_keys: blackboard keys written from outside the tree (by the controller).
+        """
+        check_blackboard_contract(root, provided=provided_keys)
+        self._controller = controller
         self._ctx = ctx
         self._tree = py_trees.trees.BehaviourTree(root)
         self._tree.setup(timeout=15.0)
@@ -155,7 +194,10 @@ class MissionExecutive:
         cause: str | None = None
         error: str | None = None
         ctx.emit("mission_started", time_limit_s=self.limits.time_limit_s, tick_hz=self.limits.tick_hz)
+        controller = self._controller
         try:
+            if controller is not None:
+                controller.start(tree, ctx)
             while outcome is None:
                 if self._cancel.is_set():
                     outcome, cause = MissionOutcome.CANCELLED, FailureCause.CANCELLED.value
@@ -186,14 +228,20 @@ class MissionExecutive:
                             self.limits.overrun_warn_ms,
                             overruns,
                         )
+                if controller is not None:
+                    verdict = controller.after_tick(tree, ctx)
+                    if verdict is not None:
+                        outcome, cause = verdict.outcome, verdict.failure_cause
+                    else:
+                        ctx.clock.sleep(period)
+                    continue
                 status = tree.root.status
                 if status == Status.SUCCESS:
                     outcome = MissionOutcome.SUCCEEDED
                 elif status == Status.FAILURE:
                     outcome = MissionOutcome.FAILED
-                    cause = str(
-                        getattr(tree.root, "failure_cause", None) or FailureCause.PLANNER_FAILURE.value
-                    )
+                    # Without a controller the only failing root is a mission that found no way on.
+                    cause = FailureCause.PLANNER_FAILURE.value
                 else:
                     ctx.clock.sleep(period)
         except LeafError as exc:
@@ -230,6 +278,11 @@ class MissionExecutive:
 
     def _shutdown(self, ctx: MissionContext, tree: py_trees.trees.BehaviourTree) -> None:
         """Terminate every running node, stop the robot, close observers, clear the blackboard."""
+        try:
+            if self._controller is not None:
+                self._controller.shutdown()
+        except Exception:
+            log.exception("controller failed to shut down")
         try:
             tree.root.stop(Status.INVALID)
         finally:

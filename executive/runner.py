@@ -2,7 +2,14 @@
 write the run folder; return the episode record.
 
 This is what ``vlnav run`` and the benchmark call. Everything the agent uses is built from the
-robot's own observations; the scene's ground truth is used only after the run, for metrics.
+robot's own observations; the scene's ground truth is used only after the run, by the judge.
+
+Two kinds of mission:
+
+- **exploration** (no instruction): the closest-frontier exploration tree until the map is done;
+- **instruction** (any method of ``executive.methods``): the task planner's plans compiled into
+  subtrees under the mission root and swapped by the ``PlanController``; the judge scores the
+  reports against the episode's targets.
 """
 
 from __future__ import annotations
@@ -10,23 +17,42 @@ from __future__ import annotations
 import logging
 import os
 import time
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
+import py_trees
+
+from executive.controller import ControllerParams, PlanController
 from executive.episode import EpisodeRecord, max_time_usage_ratio
+from executive.methods import METHODS, MethodSpec, get_method
 from executive.mission import MissionExecutive, MissionLimits, MissionOutcome, MissionResult, TickObserver
+from executive.planner import TaskPlanner
 from executive.recording import RerunRecorder, save_map_png
 from executive.run_folder import RunFolder, default_run_dir
 from executive.terminal_view import TerminalView
+from memory.images import ImageMemory
 from memory.occupancy import OccupancyGrid
+from memory.scene_graph import SceneGraph
+from sim.detector import SimulatedDetector
+from sim.judge import Judgement, Report, judge_episode
 from sim.metrics import exploration_coverage, reachable_area_m2
 from sim.scenes import Scene, load_scene
 from sim.simulation import Simulation
+from sim.tasks import EpisodeSpec, episode_scene
+from skills.embeddings import shared_embedder
+from skills.instances import InstancePool
 from skills.planning import PlannerParams, VisibilityGraphPlanner
+from skills.scoring import VLScoreBook
+from skills.value_map import ValueMap
+from trees.actions.select_frontier_goal import FrontierPolicy
 from trees.context import MissionContext
 from trees.keys import BlackboardKeys
-from trees.policies import ClosestFrontierPolicy
-from trees.subtrees.exploration import build_exploration
+from trees.policies import ClosestFrontierPolicy, NeSyPolicy, ValueMapPolicy
+from trees.semantic import SemanticMemory
+from trees.subtrees.exploration import build_exploration, build_search
+from trees.subtrees.mission import build_mission_root
 
 log = logging.getLogger(__name__)
 
@@ -40,28 +66,38 @@ class SimRunConfig:
 
     Attributes:
         scene: built-in scene name or scene file path.
-        method: the method name (DESIGN.md); exploration-only runs use ``frontier``.
+        instruction: the operator's instruction; empty for an exploration mission.
+        targets: ground-truth targets (object ids or labels) for the judge; hidden from the agent.
+        method: the method name (``executive.methods``).
         robot: robot profile name (``spot`` or ``rover``).
         seed: seed of the simulation and every seeded model in it.
         time_limit_s: mission deadline, simulated seconds.
+        success_radius_m: how close a report must be made, metres.
+        start: start pose ``(x, y, yaw)``, or ``None`` for the scene's.
         tick_hz: tick rate, Hz of simulated time.
         resolution_m: occupancy grid cell size, metres.
         viz: ``terminal`` (live tree view + recording), ``rerun`` (recording only) or ``none``.
         out: run folder; ``None`` makes ``runs/<timestamp>/``.
         cameras: render the profile's cameras (exploration needs only the LiDAR).
+        reasoner_latency_s: simulated latency of every reasoner answer, seconds (determinism).
         suite, episode, trial: identifiers copied into the episode record.
     """
 
     scene: str
-    method: str = "frontier"
+    instruction: str = ""
+    targets: tuple[str, ...] = ()
+    method: str = "vlnav"
     robot: str = "spot"
     seed: int = 0
     time_limit_s: float = 600.0
+    success_radius_m: float = 1.5
+    start: tuple[float, float, float] | None = None
     tick_hz: float = 10.0
     resolution_m: float = 0.1
     viz: str = "terminal"
     out: Path | None = None
     cameras: bool = True
+    reasoner_latency_s: float = 1.0
     suite: str = ""
     episode: str = ""
     trial: int = 0
@@ -70,10 +106,14 @@ class SimRunConfig:
     def __post_init__(self) -> None:
         if self.viz not in VIZ_MODES:
             raise ValueError(f"viz must be one of {', '.join(VIZ_MODES)}, got {self.viz!r}")
-        if self.method not in EXPLORATION_METHODS:
+        known = METHODS if self.instruction else EXPLORATION_METHODS
+        if self.method not in known:
+            kind = "instruction missions" if self.instruction else "exploration missions (no instruction)"
             raise ValueError(
-                f"method {self.method!r} is not available yet; available: {', '.join(EXPLORATION_METHODS)}"
+                f"method {self.method!r} is not available for {kind}; available: {', '.join(known)}"
             )
+        if self.targets and not self.instruction:
+            raise ValueError("targets are scored against an instruction; give --instruction too")
 
 
 @dataclass
@@ -85,30 +125,53 @@ class SimRunOutput:
     run_dir: Path
     coverage: float
     explored_area_m2: float
+    judgement: Judgement | None = None
+
+
+def episode_spec(config: SimRunConfig, scene: Scene) -> EpisodeSpec:
+    """The judge's view of ``config``."""
+    return EpisodeSpec(
+        suite=config.suite or "adhoc",
+        episode_id=config.episode or f"{scene.name}-run",
+        scene=config.scene,
+        scene_name=scene.name,
+        instruction=config.instruction,
+        targets=tuple(config.targets),
+        time_limit_s=config.time_limit_s,
+        success_radius_m=config.success_radius_m,
+        start=config.start,
+    )
 
 
 def run_in_simulation(config: SimRunConfig) -> SimRunOutput:
     """Run the mission of ``config`` in the simulator and write its run folder."""
     os.environ.setdefault("OMP_NUM_THREADS", "1")
     scene = load_scene(config.scene)
+    spec = episode_spec(config, scene)
+    if config.start is not None:
+        scene = episode_scene(spec)
     run_dir = config.out or default_run_dir()
     wall0 = time.perf_counter()
     with (
         Simulation.create(scene, config.robot, config.seed, cameras=config.cameras) as sim,
         RunFolder(run_dir) as folder,
+        ThreadPoolExecutor(max_workers=1, thread_name_prefix="reasoner") as worker,
     ):
         radius = sim.profile.radius_m
         grid = OccupancyGrid.from_bounds(scene.bounds, config.resolution_m, margin_m=2.0)
-        planner = VisibilityGraphPlanner(PlannerParams(robot_radius_m=radius, goal_snap_radius_m=0.5))
+        planner = VisibilityGraphPlanner(PlannerParams(robot_radius_m=radius, goal_snap_radius_m=1.0))
         observers: list[TickObserver] = []
         view: TerminalView | None = None
         if config.viz == "terminal":
-            view = TerminalView(f"vlnav · {scene.name} · {config.method} · seed {config.seed}")
+            title = f"vlnav · {scene.name} · {config.method} · seed {config.seed}"
+            if config.instruction:
+                title += f" · “{config.instruction}”"
+            view = TerminalView(title)
             observers.append(view)
         if config.viz in ("terminal", "rerun"):
             observers.append(RerunRecorder(folder.recording_path))
 
-        def emit(event: str, /, **data: object) -> None:
+        def emit(event: str, /, **data: Any) -> None:
             folder.event(sim.clock.now(), event, **data)
             if view is not None:
                 view.note(sim.clock.now(), event, **data)
@@ -118,19 +181,128 @@ def run_in_simulation(config: SimRunConfig) -> SimRunOutput:
             clock=sim.clock,
             grid=grid,
             planner=planner,
-            keys=BlackboardKeys.for_mission(f"run{os.getpid()}_{config.seed}"),
+            keys=BlackboardKeys.for_mission(f"run{os.getpid()}_{config.seed}_{config.trial}"),
             emit=emit,
             robot_radius_m=radius,
+            worker=worker,
         )
-        root = build_exploration(ctx, ClosestFrontierPolicy())
         executive = MissionExecutive(MissionLimits(time_limit_s=config.time_limit_s, tick_hz=config.tick_hz))
-        executive.setup(ctx, root, observers)
+        task_planner: TaskPlanner | None = None
+        controller: PlanController | None = None
+        if config.instruction:
+            method = get_method(config.method)
+            ctx.semantic = _semantic_memory(scene, grid, config, folder, method)
+            task_planner = _task_planner(method)
+            policy = _policy(method, ctx)
+            root, slot = build_mission_root(ctx, build_search(ctx, policy, [], name="ExploreWhilePlanning"))
+            controller = PlanController(
+                config.instruction,
+                task_planner,
+                method,
+                ctx,
+                slot,
+                policy,
+                worker,
+                ControllerParams(sim_latency_s=config.reasoner_latency_s),
+            )
+            executive.setup(ctx, root, observers, controller, provided_keys=(ctx.keys.prompts,))
+        else:
+            executive.setup(ctx, build_exploration(ctx, ClosestFrontierPolicy()), observers)
         result = executive.run()
         coverage = exploration_coverage(scene, grid, radius)
+        judgement = None
+        if task_planner is not None:
+            for call in task_planner.calls:
+                folder.reasoner_call(call)
+            judgement = _judge(scene, spec, ctx, result)
         record = _episode_record(config, scene, result, coverage, grid, radius, time.perf_counter() - wall0)
+        if judgement is not None:
+            _apply_judgement(record, judgement, ctx, task_planner, controller)
         record.write(folder.episode_path)
         save_map_png(grid, result.trajectory, folder.path / "map.png")
-    return SimRunOutput(record, result, run_dir, coverage, grid.explored_area_m2())
+        for key in ctx.keys.all():
+            py_trees.blackboard.Blackboard.unset(key)
+    return SimRunOutput(record, result, run_dir, coverage, grid.explored_area_m2(), judgement)
+
+
+def _semantic_memory(
+    scene: Scene, grid: OccupancyGrid, config: SimRunConfig, folder: RunFolder, method: MethodSpec
+) -> SemanticMemory:
+    """Detector, scene graph, instance points, VL scores, images (and the value map for vlfm)."""
+    embedder = shared_embedder()
+    return SemanticMemory(
+        detector=SimulatedDetector(scene.objects, embedder, seed=config.seed),
+        graph=SceneGraph(),
+        instances=InstancePool(),
+        vl_book=VLScoreBook(grid.shape, grid.resolution, grid.origin),
+        images=ImageMemory(folder.images, max_images=64),
+        value_map=ValueMap(grid.shape, grid.resolution, grid.origin) if method.value_map else None,
+    )
+
+
+def _task_planner(method: MethodSpec) -> TaskPlanner:
+    """The planner over the method's reasoner (the embedded one, or the literal nouns)."""
+    if method.literal_targets:
+        from executive.reasoners.literal import LiteralReasoner
+
+        literal = LiteralReasoner()
+        return TaskPlanner(literal, fallback=literal)
+    from executive.reasoners.embedded import EmbeddedReasoner
+
+    return TaskPlanner(EmbeddedReasoner())
+
+
+def _policy(method: MethodSpec, ctx: MissionContext) -> FrontierPolicy:
+    """The method's frontier policy (one per mission)."""
+    semantic = ctx.need_semantic()
+    if method.policy == "nesy":
+        return NeSyPolicy(ctx.grid, semantic, ctx.blacklist, method.scoring, method.selection)
+    if method.policy == "value_map":
+        return ValueMapPolicy(semantic)
+    return ClosestFrontierPolicy()
+
+
+def _judge(scene: Scene, spec: EpisodeSpec, ctx: MissionContext, result: MissionResult) -> Judgement:
+    """Score the reports against the ground truth."""
+    semantic = ctx.need_semantic()
+    reports = [
+        Report(target=r.target, node_id=r.node_id, robot_pose=r.robot_pose, t=r.t, object_xy=r.object_xy)
+        for r in semantic.reports
+    ]
+    seen = {scene.objects[i].id for i in semantic.seen_objects if 0 <= i < len(scene.objects)}
+    cause = result.failure_cause if result.outcome != MissionOutcome.SUCCEEDED else None
+    return judge_episode(
+        scene, spec, reports, seen, result.path_length_m, result.time_s, executive_cause=cause
+    )
+
+
+def _apply_judgement(
+    record: EpisodeRecord,
+    judgement: Judgement,
+    ctx: MissionContext,
+    planner: TaskPlanner | None,
+    controller: PlanController | None,
+) -> None:
+    """Overwrite the record's scored fields with the judge's and add the mission's details."""
+    for name, value in judgement.record_fields().items():
+        setattr(record, name, value)
+    semantic = ctx.need_semantic()
+    record.reasoner_calls = len(planner.calls) if planner else 0
+    record.extra.update(
+        {
+            "matched": dict(judgement.matched),
+            "late_reports": judgement.late_reports,
+            "reports": [
+                {"target": r.target, "node": r.node_id, "label": r.label, "t": round(r.t, 2)}
+                for r in semantic.reports
+            ],
+            "replans": controller.replans if controller else 0,
+            "subtree_swaps": controller.swaps if controller else 0,
+            "reasoner_fallbacks": planner.fallback_count if planner else 0,
+            "targets": [t.name for t in controller.plan.targets] if controller and controller.plan else [],
+            "scene_graph_nodes": len(semantic.graph.objects()),
+        }
+    )
 
 
 def _episode_record(
@@ -142,17 +314,17 @@ def _episode_record(
     robot_radius_m: float,
     wall_s: float,
 ) -> EpisodeRecord:
-    """The DESIGN.md episode record of an exploration run (no targets: success = exploration done)."""
+    """The DESIGN.md episode record (exploration missions: success = exploration done)."""
     success = result.outcome == MissionOutcome.SUCCEEDED
     return EpisodeRecord(
         suite=config.suite,
-        episode=config.episode or f"{scene.name}-explore",
+        episode=config.episode or f"{scene.name}-{'run' if config.instruction else 'explore'}",
         scene=scene.name,
         method=config.method,
         trial=config.trial,
         seed=config.seed,
         success=success,
-        targets_total=0,
+        targets_total=len(config.targets),
         targets_found=0,
         false_reports=0,
         path_length_m=round(result.path_length_m, 3),
@@ -166,6 +338,7 @@ def _episode_record(
         wall_s=round(wall_s, 3),
         extra={
             "outcome": result.outcome.value,
+            "instruction": config.instruction,
             "coverage": round(coverage, 4),
             "explored_area_m2": round(grid.explored_area_m2(), 2),
             "reachable_area_m2": round(reachable_area_m2(scene, grid, robot_radius_m), 2),

@@ -22,11 +22,14 @@ class ApproachParams:
         min_distance_m: stand at least this far from the object's centre, metres.
         max_distance_m: and at most this far (keep it under the success radius), metres.
         clearance_m: known-free margin around the standing spot (the robot's radius), metres.
+        object_radius_m: occupied cells this close to the object's centre are the object itself and
+            do not block the line of sight, metres.
     """
 
     min_distance_m: float = 0.5
     max_distance_m: float = 1.1
     clearance_m: float = 0.3
+    object_radius_m: float = 0.35
 
     def __post_init__(self) -> None:
         if not 0.0 <= self.min_distance_m < self.max_distance_m:
@@ -35,8 +38,14 @@ class ApproachParams:
             raise ValueError(f"clearance_m must be >= 0 m, got {self.clearance_m}")
 
 
-def line_of_sight(state: npt.NDArray[np.int8], a_rc: npt.ArrayLike, b_rc: npt.ArrayLike) -> bool:
-    """True when no OCCUPIED cell lies on the segment between two cells (the end cells excluded)."""
+def line_of_sight(
+    state: npt.NDArray[np.int8], a_rc: npt.ArrayLike, b_rc: npt.ArrayLike, ignore_near_b_cells: float = 0.0
+) -> bool:
+    """True when no OCCUPIED cell lies on the segment between two cells.
+
+    The end cells are excluded, and so are cells within ``ignore_near_b_cells`` of ``b`` (the
+    target object's own footprint).
+    """
     a = np.asarray(a_rc, dtype=np.float64)
     b = np.asarray(b_rc, dtype=np.float64)
     steps = int(np.ceil(np.abs(b - a).max() * 2.0)) + 1
@@ -44,7 +53,8 @@ def line_of_sight(state: npt.NDArray[np.int8], a_rc: npt.ArrayLike, b_rc: npt.Ar
         return True
     ts = np.linspace(0.0, 1.0, steps)[1:-1]
     cells = np.rint(a[None, :] + ts[:, None] * (b - a)[None, :]).astype(np.int64)
-    cells = cells[~((cells == np.rint(b).astype(np.int64)).all(axis=1))]
+    far = np.hypot(*(cells - b[None, :]).T) > max(ignore_near_b_cells, 0.5)
+    cells = cells[far]
     return not bool((state[cells[:, 0], cells[:, 1]] == OCCUPIED).any())
 
 
@@ -85,7 +95,7 @@ def approach_point(
         i, j = np.unravel_index(flat, ok.shape)
         if not ok[i, j]:
             break
-        if line_of_sight(state, (rows[i, j], cols[i, j]), target_rc):
+        if line_of_sight(state, (rows[i, j], cols[i, j]), target_rc, p.object_radius_m / resolution):
             return (float(xs[i, j]), float(ys[i, j]))
     return None
 

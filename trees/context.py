@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import enum
 from collections.abc import Callable
+from concurrent.futures import Executor
 from dataclasses import dataclass, field
 from typing import Any, Protocol
 
@@ -19,6 +20,7 @@ from memory.types import Observation, Pose2D
 from skills.selection import Blacklist
 from trees.keys import BlackboardKeys
 from trees.protocols import Clock, Robot
+from trees.semantic import SemanticMemory
 
 
 class PathPlanner(Protocol):
@@ -137,6 +139,8 @@ class MissionContext:
         blacklist: goals that failed this mission.
         max_goal_failures: a goal that fails this many times (a blocked path, re-planned into the
             same block) is blacklisted.
+        semantic: detector, scene graph, instance points, VL scores (missions with targets).
+        worker: runs slow calls (reasoner verification) off the tick; ``None`` runs them inline.
     """
 
     robot: Robot
@@ -150,6 +154,8 @@ class MissionContext:
     robot_radius_m: float = 0.3
     blacklist: Blacklist = field(default_factory=lambda: Blacklist(radius_m=0.75))
     max_goal_failures: int = 2
+    semantic: SemanticMemory | None = None
+    worker: Executor | None = None
     _goal_failures: dict[tuple[float, float], int] = field(default_factory=dict, repr=False)
 
     def report_goal_failure(self, goal_xy: tuple[float, float], reason: str, immediate: bool = False) -> bool:
@@ -166,6 +172,12 @@ class MissionContext:
             self.emit("goal_blacklisted", xy=list(goal_xy), reason=reason, failures=count)
             return True
         return False
+
+    def need_semantic(self) -> SemanticMemory:
+        """The semantic memory; a leaf that needs it fails loudly when the mission has none."""
+        if self.semantic is None:
+            raise RuntimeError("this leaf needs the semantic memory, and the mission was built without one")
+        return self.semantic
 
     @property
     def pose(self) -> Pose2D:

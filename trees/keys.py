@@ -24,6 +24,11 @@ class BlackboardKeys:
             ComputePathToGoal).
         plan_error: the last planning failure as a ``skills.planning.PlanResult`` (ComputePathToGoal).
         follow_status: the follower's latest progress, a ``trees.context.FollowStatus`` (FollowPath).
+        prompts: the detector prompts of the mission now, ``list[str]`` (written by the mission
+            controller from the plan's outstanding targets).
+        subtask: the plan's current subtask, an ``executive.plan`` model (mission controller).
+        verified: the node chosen for the current go-to target, a ``skills.verification``
+            result (VerifyTarget).
     """
 
     namespace: str
@@ -32,6 +37,9 @@ class BlackboardKeys:
     path: str
     plan_error: str
     follow_status: str
+    prompts: str
+    subtask: str
+    verified: str
 
     @classmethod
     def for_mission(cls, mission_id: str) -> BlackboardKeys:
@@ -46,6 +54,9 @@ class BlackboardKeys:
             path=f"{ns}/path",
             plan_error=f"{ns}/plan_error",
             follow_status=f"{ns}/follow_status",
+            prompts=f"{ns}/prompts",
+            subtask=f"{ns}/subtask",
+            verified=f"{ns}/verified",
         )
 
     def all(self) -> list[str]:

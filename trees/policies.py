@@ -7,11 +7,25 @@ copies of the behaviours.
 
 from __future__ import annotations
 
+import numpy as np
+import numpy.typing as npt
+
+from memory.occupancy import OccupancyGrid
 from memory.types import Pose2D
 from skills.frontiers import FrontierTargets
-from skills.selection import Blacklist, GoalDecision, GoalKind, closest_frontier
-from trees.context import Goal
-from trees.context import GoalSource
+from skills.scoring import ScoringParams, score_frontiers
+from skills.selection import (
+    Blacklist,
+    FrontierCandidates,
+    GoalDecision,
+    GoalKind,
+    GoalSelector,
+    InstanceCandidates,
+    SelectionParams,
+    closest_frontier,
+)
+from trees.context import Goal, GoalSource
+from trees.semantic import SemanticMemory
 
 
 def goal_from_decision(decision: GoalDecision, t: float) -> Goal | None:
@@ -37,3 +51,84 @@ class ClosestFrontierPolicy:
         """Pick the nearest selectable frontier target."""
         decision = closest_frontier(pose, targets.points_xy, self.delta_reached_m, blacklist, t)
         return goal_from_decision(decision, t)
+
+
+class NeSyPolicy:
+    """VL-Nav's goal selection (section 3.3): instance points first (highest S_VL), else the
+    frontier point with the highest S_NeSy (eqs. 3–8), with hysteresis and the mission blacklist.
+
+    The ablations are parameter settings: ``SelectionParams.use_instances=False`` is
+    ``vlnav-no-ibtp``; ``ScoringParams(use_distance=False, use_unknown=False)`` is
+    ``vlnav-no-curiosity``.
+
+    Args:
+        grid: the mission's occupancy grid (read at selection time for the unknown ratio).
+        semantic: instance points and the frontier VL scores.
+        blacklist: the mission blacklist (shared with the selector).
+        scoring: eq. 3–8 parameters.
+        selection: section 3.3 parameters.
+    """
+
+    def __init__(
+        self,
+        grid: OccupancyGrid,
+        semantic: SemanticMemory,
+        blacklist: Blacklist,
+        scoring: ScoringParams | None = None,
+        selection: SelectionParams | None = None,
+    ) -> None:
+        self.grid = grid
+        self.semantic = semantic
+        self.scoring = scoring or ScoringParams()
+        self.selector = GoalSelector(selection)
+        self.selector.blacklist_store = blacklist
+
+    def __call__(self, pose: Pose2D, targets: FrontierTargets, blacklist: Blacklist, t: float) -> Goal | None:
+        """Select among the active instance points and the frontier targets."""
+        active = self.semantic.instances.arrays()
+        instances = InstanceCandidates.of(active.xy, active.confidence, active.ids)
+        points = targets.points_xy
+        if len(points):
+            s_vl = self.semantic.vl_book.lookup(points)
+            g = self.grid
+            scores = score_frontiers(points, s_vl, pose, g.state, g.resolution, g.origin, self.scoring)
+            terms: dict[str, npt.ArrayLike] = {
+                "s_vl": scores.s_vl,
+                "s_dist": scores.s_dist,
+                "s_unknown": scores.s_unknown,
+            }
+            frontiers = FrontierCandidates.of(points, scores.s_nesy, terms)
+        else:
+            frontiers = FrontierCandidates.none()
+        return goal_from_decision(self.selector.select(pose, instances, frontiers, now_s=t), t)
+
+
+class ValueMapPolicy:
+    """The ``vlfm`` baseline: the frontier point with the highest value-map value (ties to the
+    nearest), beyond ``delta_reached_m`` and outside the blacklist.
+
+    Args:
+        semantic: holds the value map.
+        delta_reached_m: nearer frontier points count as reached, metres.
+    """
+
+    def __init__(self, semantic: SemanticMemory, delta_reached_m: float = 1.0) -> None:
+        if semantic.value_map is None:
+            raise ValueError("the vlfm policy needs a value map in the semantic memory")
+        self.value_map = semantic.value_map
+        self.delta_reached_m = delta_reached_m
+
+    def __call__(self, pose: Pose2D, targets: FrontierTargets, blacklist: Blacklist, t: float) -> Goal | None:
+        """Rank the frontier targets by value."""
+        points = np.asarray(targets.points_xy, dtype=np.float64).reshape(-1, 2)
+        dist = np.hypot(points[:, 0] - pose.x, points[:, 1] - pose.y)
+        ok = (dist > self.delta_reached_m) & ~blacklist.blocked(points, t)
+        if not ok.any():
+            return None
+        values = self.value_map.value_at(points)
+        # Highest value first; among equal values (e.g. nothing seen yet) the nearest point.
+        order = np.lexsort((dist, -values))
+        best = int(next(i for i in order if ok[i]))
+        xy = (float(points[best, 0]), float(points[best, 1]))
+        terms = {"value": float(values[best]), "distance_m": float(dist[best])}
+        return Goal(xy=xy, kind=GoalSource.FRONTIER, score=float(values[best]), terms=terms, selected_t=t)

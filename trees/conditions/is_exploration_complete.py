@@ -10,14 +10,18 @@ from trees.context import MissionContext
 
 
 class IsExplorationComplete(MissionBehaviour):
-    """SUCCESS when no frontier target is left outside the blacklist; FAILURE otherwise.
+    """SUCCESS when no frontier target is left outside the blacklist (and, with
+    ``include_instances``, no active instance point either); FAILURE otherwise.
 
     Before the first frontier update (no targets on the blackboard yet) it answers FAILURE, so a
     mission never ends before it has looked around.
     """
 
-    def __init__(self, ctx: MissionContext, name: str = "IsExplorationComplete") -> None:
+    def __init__(
+        self, ctx: MissionContext, include_instances: bool = False, name: str = "IsExplorationComplete"
+    ) -> None:
         super().__init__(name, ctx, reads=(ctx.keys.frontier_targets,))
+        self.include_instances = include_instances
 
     def update(self) -> Status:
         """Count the frontier targets that are still selectable."""
@@ -27,5 +31,8 @@ class IsExplorationComplete(MissionBehaviour):
             return Status.FAILURE
         points = np.asarray(targets.points_xy, dtype=np.float64).reshape(-1, 2)
         open_points = int((~self.ctx.blacklist.blocked(points, self.ctx.clock.now())).sum())
-        self.feedback_message = f"{open_points} open frontier targets"
+        if self.include_instances and self.ctx.semantic is not None:
+            instances = self.ctx.semantic.instances.arrays().xy
+            open_points += int((~self.ctx.blacklist.blocked(instances, self.ctx.clock.now())).sum())
+        self.feedback_message = f"{open_points} open targets"
         return Status.SUCCESS if open_points == 0 else Status.FAILURE

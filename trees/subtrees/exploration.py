@@ -11,22 +11,26 @@
                     SelectFrontierGoal            goal <- policy(frontier targets)
                     ComputePathToGoal             path <- planner (blacklists on failure)
                     [→] Travel                    (sequence, no memory: guards re-checked)
-                        IsGoalStillFrontier       re-select once the goal area is seen
+                        IsGoalStillValid       re-select once the goal area is seen
                         IsPathClear               re-plan when a new obstacle blocks the path
                         FollowPath                RUNNING while driving
 """
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import py_trees
 
 from skills.frontiers import FrontierParams
+from skills.verification import TargetLike
 from trees.actions.compute_path_to_goal import ComputePathToGoal
 from trees.actions.follow_path import FollowPath, FollowPathParams
 from trees.actions.select_frontier_goal import FrontierPolicy, SelectFrontierGoal
 from trees.actions.update_frontiers import UpdateFrontiers
+from trees.conditions.is_candidate_found import CandidateParams, IsCandidateFound
 from trees.conditions.is_exploration_complete import IsExplorationComplete
-from trees.conditions.is_goal_still_frontier import IsGoalStillFrontier
+from trees.conditions.is_goal_still_valid import IsGoalStillValid
 from trees.conditions.is_path_clear import IsPathClear
 from trees.context import MissionContext
 
@@ -38,26 +42,63 @@ def build_exploration(
     follow_params: FollowPathParams | None = None,
 ) -> py_trees.behaviour.Behaviour:
     """The exploration subtree for ``ctx``, choosing frontiers by ``policy``; SUCCESS when done."""
+    until_done = py_trees.composites.Selector(
+        "ExploreUntilDone",
+        memory=False,
+        children=[IsExplorationComplete(ctx), _keep_exploring(ctx, policy, follow_params)],
+    )
+    return py_trees.composites.Sequence(
+        "Explore", memory=False, children=[UpdateFrontiers(ctx, frontier_params), until_done]
+    )
+
+
+def build_search(
+    ctx: MissionContext,
+    policy: FrontierPolicy,
+    targets: Sequence[TargetLike],
+    candidate_params: CandidateParams | None = None,
+    follow_params: FollowPathParams | None = None,
+    name: str = "Explore",
+) -> py_trees.behaviour.Behaviour:
+    """The ``explore`` subtask: explore (frontiers and instance points, by ``policy``) until a
+    candidate for one of ``targets`` appears (SUCCESS) or nothing is left to explore (FAILURE).
+
+    The frontier map and perception are kept current by the mission root, not here::
+
+        [?] Explore:<targets>
+            IsCandidateFound
+            [→] ExploreOn
+                [◇] NotExhausted (Inverter)  IsExplorationComplete (frontiers and instance points)
+                [◇] KeepExploring            ExploreStep ...
+    """
+    label = ", ".join(t.name for t in targets) or "anything"
+    not_exhausted = py_trees.decorators.Inverter(
+        "NotExhausted", IsExplorationComplete(ctx, include_instances=True)
+    )
+    explore_on = py_trees.composites.Sequence(
+        "ExploreOn", memory=False, children=[not_exhausted, _keep_exploring(ctx, policy, follow_params)]
+    )
+    return py_trees.composites.Selector(
+        f"{name}:{label}",
+        memory=False,
+        children=[IsCandidateFound(ctx, targets, candidate_params), explore_on],
+    )
+
+
+def _keep_exploring(
+    ctx: MissionContext, policy: FrontierPolicy, follow_params: FollowPathParams | None
+) -> py_trees.behaviour.Behaviour:
+    """Select -> plan -> travel, forever: a finished or failed step just starts the next one."""
     travel = py_trees.composites.Sequence(
         "Travel",
         memory=False,
-        children=[
-            IsGoalStillFrontier(ctx),
-            IsPathClear(ctx),
-            FollowPath(ctx, follow_params),
-        ],
+        children=[IsGoalStillValid(ctx), IsPathClear(ctx), FollowPath(ctx, follow_params)],
     )
     step = py_trees.composites.Sequence(
         "ExploreStep",
         memory=True,
         children=[SelectFrontierGoal(ctx, policy), ComputePathToGoal(ctx), travel],
     )
-    keep_exploring = py_trees.decorators.FailureIsRunning(
+    return py_trees.decorators.FailureIsRunning(
         "KeepExploring", py_trees.decorators.SuccessIsRunning("StepDone", step)
-    )
-    until_done = py_trees.composites.Selector(
-        "ExploreUntilDone", memory=False, children=[IsExplorationComplete(ctx), keep_exploring]
-    )
-    return py_trees.composites.Sequence(
-        "Explore", memory=False, children=[UpdateFrontiers(ctx, frontier_params), until_done]
     )

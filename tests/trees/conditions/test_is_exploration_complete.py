@@ -26,7 +26,7 @@ def test_complete_when_every_target_is_gone_or_blacklisted(make_ctx) -> None:
     leaf = IsExplorationComplete(ctx)
     bb.set(ctx.keys.frontier_targets, _targets([(2.0, 2.0), (8.0, 8.0)]))
     leaf.tick_once()
-    assert leaf.status == Status.FAILURE and leaf.feedback_message == "2 open frontier targets"
+    assert leaf.status == Status.FAILURE and leaf.feedback_message == "2 open targets"
     ctx.blacklist.add((2.0, 2.0), 0.0, "no path")
     leaf.tick_once()
     assert leaf.status == Status.FAILURE

@@ -3,7 +3,7 @@ import py_trees
 from py_trees.common import Status
 
 from skills.frontiers import FrontierTargets
-from trees.conditions.is_goal_still_frontier import IsGoalStillFrontier
+from trees.conditions.is_goal_still_valid import IsGoalStillValid
 from trees.context import Goal, GoalSource
 
 
@@ -17,7 +17,7 @@ def _targets(points):
 def test_table_of_cases(make_ctx) -> None:
     ctx = make_ctx()
     bb = py_trees.blackboard.Blackboard
-    leaf = IsGoalStillFrontier(ctx, radius_m=1.0)
+    leaf = IsGoalStillValid(ctx, radius_m=1.0)
     cases = [
         (None, [(3.0, 3.0)], Status.FAILURE),
         (Goal((3.0, 3.0), GoalSource.FRONTIER), [(3.5, 3.5)], Status.SUCCESS),

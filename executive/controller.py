@@ -1,0 +1,295 @@
+"""The plan controller: runs the task planner beside the tree and swaps subtask subtrees.
+
+Lifecycle (paper section 3.1.2): the first plan is asked for at start; the robot explores while
+the planner thinks; each plan's first subtask is compiled (``explore`` -> ``build_search``,
+``go_to`` -> ``build_go_to``) and swapped into the mission root's slot; when that subtree succeeds
+or fails the planner replans on the updated memory (asynchronously, in the worker) and the next
+subtree replaces it. The mission succeeds when every target is reported.
+
+Reasoner answers never block a tick. In simulation (``sim_latency_s`` set) an answer is applied
+exactly ``sim_latency_s`` mission seconds after the call — waiting for the worker if it is slower —
+so that a run is reproducible whatever the wall-clock speed of the model.
+"""
+
+from __future__ import annotations
+
+import concurrent.futures
+import logging
+from collections.abc import Callable, Sequence
+from concurrent.futures import Executor, Future
+from dataclasses import dataclass
+from typing import Any, Literal
+
+import py_trees
+from py_trees.common import Status
+
+from executive.methods import MethodSpec
+from executive.mission import MissionOutcome, MissionVerdict
+from executive.plan import ExploreTask, GoToTask, MemorySummary, Plan, Subtask, SubtaskEvent, Target
+from executive.planner import TaskPlanner
+from executive.reasoners.protocol import Candidate
+from memory.scene_graph import ObjectNode
+from skills.verification import CandidateView, TargetLike
+from trees.actions.select_frontier_goal import FrontierPolicy
+from trees.actions.verify_target import VerifyTargetParams
+from trees.context import MissionContext
+from trees.contract import check_blackboard_contract
+from trees.subtrees.exploration import build_search
+from trees.subtrees.go_to import build_go_to
+from trees.subtrees.mission import swap_subtask
+
+log = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True)
+class ControllerParams:
+    """Timing of the planner calls.
+
+    Attributes:
+        sim_latency_s: apply each answer this many mission seconds after the call (simulation);
+            ``None`` applies answers as soon as they arrive (a real robot).
+        wait_timeout_s: wall seconds to wait for a late answer before the call counts as failed.
+        max_replans: a mission that replans more often is stuck in a loop and fails
+            (``reasoner_failure``) rather than spinning until its deadline.
+    """
+
+    sim_latency_s: float | None = 1.0
+    wait_timeout_s: float = 120.0
+    max_replans: int = 200
+
+
+class PlannerVerifier:
+    """The go-to leaves' verifier: the task planner's (recorded, validated) ``verify``."""
+
+    def __init__(self, planner: TaskPlanner) -> None:
+        self.planner = planner
+
+    def __call__(self, target: TargetLike, views: Sequence[CandidateView]) -> Any:
+        """Ask the planner which view is ``target`` (``target`` is a plan ``Target``)."""
+        if not isinstance(target, Target):
+            raise TypeError(f"the planner verifies plan targets, got {type(target).__name__}")
+        candidates = [
+            Candidate(
+                node_id=v.node_id,
+                label=v.label,
+                caption=v.caption,
+                confidence=min(1.0, max(0.0, v.confidence)),
+                neighbours=list(v.neighbours),
+                image_path=v.image_path,
+            )
+            for v in views
+        ]
+        return self.planner.verify(target, candidates)
+
+
+class PlanController:
+    """Drives one mission with a plan (a ``MissionController``; see the module docstring).
+
+    Args:
+        instruction: the operator's instruction.
+        planner: the task planner (its reasoner decides the method's targets).
+        method: the method's settings.
+        ctx: the mission context (with semantic memory and worker).
+        slot: the mission root's subtask slot.
+        policy: the method's frontier policy (one per mission, so hysteresis carries over).
+        worker: runs the planner calls.
+        params: timing.
+    """
+
+    def __init__(
+        self,
+        instruction: str,
+        planner: TaskPlanner,
+        method: MethodSpec,
+        ctx: MissionContext,
+        slot: py_trees.composites.Sequence,
+        policy: FrontierPolicy,
+        worker: Executor,
+        params: ControllerParams | None = None,
+    ) -> None:
+        self.instruction = instruction
+        self.planner = planner
+        self.method = method
+        self.ctx = ctx
+        self.slot = slot
+        self.policy = policy
+        self.worker = worker
+        self.params = params or ControllerParams()
+        self.verifier = PlannerVerifier(planner)
+        self.plan: Plan | None = None
+        self.subtask: Subtask | None = None
+        self.replans = 0
+        self.swaps = 0
+        self._pending: Future[Plan] | None = None
+        self._pending_kind = ""
+        self._pending_t = 0.0
+        self._explore_failed = False
+
+    # --- MissionController -------------------------------------------------------------------
+
+    def start(self, tree: py_trees.trees.BehaviourTree, ctx: MissionContext) -> None:
+        """Ask for the first plan; keep exploring meanwhile."""
+        self._write(ctx.keys.prompts, [])
+        self._submit("first_plan", self.planner.first_plan, self.instruction, self.memory_summary())
+
+    def after_tick(self, tree: py_trees.trees.BehaviourTree, ctx: MissionContext) -> MissionVerdict | None:
+        """Apply a ready plan, or replan when the current subtask has finished."""
+        if self.plan is not None and self._all_reported():
+            return MissionVerdict(MissionOutcome.SUCCEEDED)
+        if self._pending is not None:
+            return self._collect()
+        current = self.slot.children[0]
+        if self.subtask is not None and current.status in (Status.SUCCESS, Status.FAILURE):
+            outcome: Literal["succeeded", "failed"] = (
+                "succeeded" if current.status == Status.SUCCESS else "failed"
+            )
+            self._explore_failed = isinstance(self.subtask, ExploreTask) and outcome == "failed"
+            reason = _deepest_feedback(current)
+            event = SubtaskEvent(subtask=self.subtask, outcome=outcome, reason=reason[:500])
+            ctx.emit("subtask_ended", kind=self.subtask.kind, outcome=outcome, reason=reason)
+            if self.replans >= self.params.max_replans:
+                ctx.emit("replan_limit", replans=self.replans)
+                return MissionVerdict(MissionOutcome.FAILED, "reasoner_failure")
+            self._submit("replan", self.planner.replan, event, self.memory_summary())
+            self._install(build_search(ctx, self.policy, [], name="ExploreWhilePlanning"), None)
+        return None
+
+    def shutdown(self) -> None:
+        """Drop the pending call (its answer is no longer wanted)."""
+        if self._pending is not None:
+            self._pending.cancel()
+            self._pending = None
+
+    # --- memory as the planner sees it -------------------------------------------------------
+
+    def ready(self, node: ObjectNode) -> bool:
+        """Whether a node is evidence enough to go and verify it (seen close up, or strong)."""
+        c = self.method.candidate
+        if node.caption or not c.need_caption:
+            return node.confidence >= c.min_confidence
+        return node.confidence >= c.strong_confidence
+
+    def memory_summary(self) -> MemorySummary:
+        """The scene graph as the planner reads it: decided nodes, and candidates that are ready."""
+        semantic = self.ctx.need_semantic()
+        targets = {t.name: list(t.prompts) for t in self.plan.targets} if self.plan else None
+        summary = semantic.graph.summary(targets=targets, explored_fraction=self._explored_fraction())
+        nodes = {n.node_id: n for n in semantic.graph.objects()}
+        objects = []
+        for obj in summary["objects"]:
+            node = nodes[obj["node_id"]]
+            if (
+                obj["status"] == "rejected"
+                and obj["target"] is not None
+                and obj["target"] not in node.rejected_for
+            ):
+                # Rejected as a look-alike of another target only: still a candidate for its own.
+                obj = {**obj, "status": "candidate"}
+            if obj["status"] == "candidate" and not self.ready(node):
+                continue
+            objects.append(obj)
+        summary["objects"] = objects
+        return MemorySummary.model_validate(summary)
+
+    # --- internals ---------------------------------------------------------------------------
+
+    def _submit(self, kind: str, fn: Callable[..., Plan], *args: Any) -> None:
+        self._pending = self.worker.submit(fn, *args)
+        self._pending_kind = kind
+        self._pending_t = self.ctx.clock.now()
+        if kind == "replan":
+            self.replans += 1
+
+    def _collect(self) -> MissionVerdict | None:
+        assert self._pending is not None
+        latency = self.params.sim_latency_s
+        if latency is not None:
+            if self.ctx.clock.now() - self._pending_t < latency:
+                return None
+            concurrent.futures.wait([self._pending], timeout=self.params.wait_timeout_s)
+        if not self._pending.done():
+            if latency is None:
+                return None
+            self._pending.cancel()
+            self._pending = None
+            self.ctx.emit("planner_timeout", call=self._pending_kind)
+            return MissionVerdict(MissionOutcome.FAILED, "reasoner_failure")
+        future, self._pending = self._pending, None
+        try:
+            plan = future.result()
+        except Exception as exc:
+            log.exception("planner call %s failed", self._pending_kind)
+            self.ctx.emit("planner_failed", call=self._pending_kind, error=repr(exc))
+            return MissionVerdict(MissionOutcome.FAILED, "reasoner_failure")
+        return self._apply(plan)
+
+    def _apply(self, plan: Plan) -> MissionVerdict | None:
+        self.plan = plan
+        self.ctx.emit(
+            "plan",
+            call=self._pending_kind,
+            targets=[t.name for t in plan.targets],
+            subtasks=[_describe(s) for s in plan.subtasks],
+            done=plan.done,
+            reasoning=plan.reasoning,
+        )
+        if self._all_reported():
+            return MissionVerdict(MissionOutcome.SUCCEEDED)
+        if not plan.subtasks:
+            return MissionVerdict(MissionOutcome.FAILED, None)
+        first = plan.subtasks[0]
+        if self._explore_failed and isinstance(first, ExploreTask):
+            # Exploration is exhausted and the plan has nothing else: there is nowhere left to look.
+            self.ctx.emit("exploration_exhausted", targets=first.for_targets)
+            return MissionVerdict(MissionOutcome.FAILED, None)
+        outstanding = [t for t in plan.targets if t.name not in self.ctx.need_semantic().reported_targets()]
+        self._write(self.ctx.keys.prompts, list(dict.fromkeys(p for t in outstanding for p in t.prompts)))
+        self._install(self._compile(first, plan), first)
+        return None
+
+    def _compile(self, subtask: Subtask, plan: Plan) -> py_trees.behaviour.Behaviour:
+        if isinstance(subtask, GoToTask):
+            params = VerifyTargetParams(sim_latency_s=self.params.sim_latency_s)
+            return build_go_to(self.ctx, plan.target(subtask.target), self.verifier, params, ready=self.ready)
+        targets = [plan.target(name) for name in subtask.for_targets]
+        return build_search(self.ctx, self.policy, targets, self.method.candidate)
+
+    def _install(self, subtree: py_trees.behaviour.Behaviour, subtask: Subtask | None) -> None:
+        old = self.slot.children[0].name
+        swap_subtask(self.slot, subtree)
+        root: py_trees.behaviour.Behaviour = self.slot
+        while root.parent is not None:
+            root = root.parent
+        check_blackboard_contract(root, provided=(self.ctx.keys.prompts,))
+        self.subtask = subtask
+        self.swaps += 1
+        self._write(self.ctx.keys.subtask, subtask)
+        self.ctx.emit("subtree_swapped", old=old, new=subtree.name)
+
+    def _all_reported(self) -> bool:
+        assert self.plan is not None
+        reported = self.ctx.need_semantic().reported_targets()
+        return all(t.name in reported for t in self.plan.targets)
+
+    def _explored_fraction(self) -> float:
+        grid = self.ctx.grid
+        return float((grid.state != -1).mean())
+
+    @staticmethod
+    def _write(key: str, value: object) -> None:
+        py_trees.blackboard.Blackboard.set(key, value)
+
+
+def _describe(subtask: Subtask) -> str:
+    if isinstance(subtask, GoToTask):
+        return f"go_to({subtask.target}, {subtask.node_id})"
+    return f"explore({', '.join(subtask.prompts)} for {', '.join(subtask.for_targets)})"
+
+
+def _deepest_feedback(node: py_trees.behaviour.Behaviour) -> str:
+    """The feedback of the last failed/succeeded leaf under ``node`` (why the subtask ended)."""
+    message = node.feedback_message
+    for child in node.iterate():
+        if not child.children and child.status in (Status.FAILURE, Status.SUCCESS) and child.feedback_message:
+            message = f"{child.name}: {child.feedback_message}"
+    return message

@@ -1,0 +1,85 @@
+"""The methods compared in the benchmark (DESIGN.md names), as settings over the same behaviours.
+
+| method               | targets          | frontier policy              | instances | verification        |
+|----------------------|------------------|------------------------------|-----------|---------------------|
+| `vlnav`              | reasoner         | NeSy (S_VL x S_unknown + S_dist) | yes   | reasoner (captions) |
+| `vlnav-no-ibtp`      | reasoner         | NeSy                         | no        | reasoner            |
+| `vlnav-no-curiosity` | reasoner         | S_VL only                    | yes       | reasoner            |
+| `vlfm`               | literal nouns    | value map                    | no        | none: report on detection |
+| `frontier`           | literal nouns    | closest frontier             | no        | none: report on detection |
+
+Every method uses the same simulator, detector, seeds and limits.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from skills.scoring import ScoringParams
+from skills.selection import SelectionParams
+from trees.conditions.is_candidate_found import CandidateParams
+
+
+@dataclass(frozen=True)
+class MethodSpec:
+    """How one method behaves.
+
+    Attributes:
+        name: the DESIGN.md method name.
+        literal_targets: targets are the instruction's literal nouns (no reasoning).
+        policy: ``nesy``, ``value_map`` or ``closest``.
+        scoring: eq. 3–8 parameters (the ``nesy`` policy).
+        selection: section 3.3 parameters (the ``nesy`` policy).
+        verify_with_reasoner: the go-to step asks the reasoner to pick among the top-k; without it
+            the highest-confidence candidate is taken (report on detection).
+        candidate: when a detection stops exploration.
+        value_map: the method keeps a VLFM value map.
+    """
+
+    name: str
+    literal_targets: bool
+    policy: str
+    scoring: ScoringParams = field(default_factory=ScoringParams)
+    selection: SelectionParams = field(default_factory=SelectionParams)
+    verify_with_reasoner: bool = True
+    candidate: CandidateParams = field(default_factory=CandidateParams)
+    value_map: bool = False
+
+
+_REPORT_ON_DETECTION = CandidateParams(min_confidence=0.5, strong_confidence=0.5, need_caption=False)
+
+METHODS: dict[str, MethodSpec] = {
+    "vlnav": MethodSpec("vlnav", literal_targets=False, policy="nesy"),
+    "vlnav-no-ibtp": MethodSpec(
+        "vlnav-no-ibtp", literal_targets=False, policy="nesy", selection=SelectionParams(use_instances=False)
+    ),
+    "vlnav-no-curiosity": MethodSpec(
+        "vlnav-no-curiosity",
+        literal_targets=False,
+        policy="nesy",
+        scoring=ScoringParams(use_distance=False, use_unknown=False),
+    ),
+    "vlfm": MethodSpec(
+        "vlfm",
+        literal_targets=True,
+        policy="value_map",
+        verify_with_reasoner=False,
+        candidate=_REPORT_ON_DETECTION,
+        value_map=True,
+    ),
+    "frontier": MethodSpec(
+        "frontier",
+        literal_targets=True,
+        policy="closest",
+        verify_with_reasoner=False,
+        candidate=_REPORT_ON_DETECTION,
+    ),
+}
+
+
+def get_method(name: str) -> MethodSpec:
+    """The method called ``name``; a clear error listing the known ones otherwise."""
+    try:
+        return METHODS[name]
+    except KeyError:
+        raise ValueError(f"unknown method {name!r}; known: {', '.join(METHODS)}") from None

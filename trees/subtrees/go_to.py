@@ -1,0 +1,54 @@
+"""The ``go_to`` subtask: verify the target's candidates, drive to the chosen one, report it.
+
+::
+
+    [→] GoTo:<target> (memory)
+        VerifyTarget          symbolic filter top-k -> verifier (in the worker; RUNNING meanwhile)
+        SelectApproachGoal    a free, clear-sighted spot near the verified object
+        ComputePathToGoal
+        [→] Approach          (no memory: the guard is re-checked every tick)
+            IsPathClear
+            FollowPath
+        ReportTarget
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import py_trees
+
+from memory.scene_graph import ObjectNode
+from skills.verification import TargetLike
+from trees.actions.compute_path_to_goal import ComputePathToGoal
+from trees.actions.follow_path import FollowPath, FollowPathParams
+from trees.actions.report_target import ReportTarget
+from trees.actions.select_approach_goal import SelectApproachGoal
+from trees.actions.verify_target import VerifierFn, VerifyTarget, VerifyTargetParams
+from trees.conditions.is_path_clear import IsPathClear
+from trees.context import MissionContext
+
+
+def build_go_to(
+    ctx: MissionContext,
+    target: TargetLike,
+    verifier: VerifierFn,
+    verify_params: VerifyTargetParams | None = None,
+    follow_params: FollowPathParams | None = None,
+    ready: Callable[[ObjectNode], bool] | None = None,
+) -> py_trees.behaviour.Behaviour:
+    """The go-to subtree for ``target``; SUCCESS once reported, FAILURE if any step fails."""
+    approach = py_trees.composites.Sequence(
+        "Approach", memory=False, children=[IsPathClear(ctx), FollowPath(ctx, follow_params)]
+    )
+    return py_trees.composites.Sequence(
+        f"GoTo:{target.name}",
+        memory=True,
+        children=[
+            VerifyTarget(ctx, target, verifier, verify_params, ready=ready),
+            SelectApproachGoal(ctx),
+            ComputePathToGoal(ctx),
+            approach,
+            ReportTarget(ctx, target.name),
+        ],
+    )
