@@ -9,11 +9,14 @@ from __future__ import annotations
 import argparse
 import logging
 import sys
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 
+from executive.episodes import run_episode
 from executive.methods import METHODS
+from executive.ros.cli import add_ros_commands
 from executive.runner import VIZ_MODES, SimRunConfig, SimRunOutput, run_in_simulation
+from sim.bench import add_bench_command
 from sim.profiles import UnknownProfileError
 from sim.scenes import SceneError
 
@@ -65,9 +68,9 @@ def _cmd_run(args: argparse.Namespace) -> int:
         print(f"run folder: {output.run_dir}")
         return 0 if rec.success or not targets else 1
     print(
-        f"\n{rec.scene}: {output.result.outcome.value} in {rec.time_s:.1f} s simulated ({rec.wall_s:.1f} s wall) · "
-        f"explored {output.explored_area_m2:.1f} m² · coverage {100 * output.coverage:.1f} % of the reachable "
-        f"free space · path {rec.path_length_m:.1f} m"
+        f"\n{rec.scene}: {output.result.outcome.value} in {rec.time_s:.1f} s simulated "
+        f"({rec.wall_s:.1f} s wall) · explored {output.explored_area_m2:.1f} m² · "
+        f"coverage {100 * output.coverage:.1f} % of the reachable free space · path {rec.path_length_m:.1f} m"
     )
     print(f"run folder: {output.run_dir}")
     return 0 if rec.success else 1
@@ -89,7 +92,8 @@ def _mission_summary(output: SimRunOutput) -> str:
     if rec.targets_total:
         lines.append(
             f"judged against the ground truth: {rec.targets_found}/{rec.targets_total} found, "
-            f"{rec.false_reports} false reports, success={rec.success}, SPL={rec.spl:.3f}, MTUR={rec.mtur:.3f}"
+            f"{rec.false_reports} false reports, success={rec.success}, "
+            f"SPL={rec.spl:.3f}, MTUR={rec.mtur:.3f}"
             + (f", failure cause: {rec.failure_cause}" if rec.failure_cause else "")
         )
     lines.append(
@@ -123,10 +127,12 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", required=True)
     _add_run(sub)
     _add_tree(sub)
+    COMMANDS["bench"] = add_bench_command(sub, run_episode=run_episode)
+    COMMANDS.update(add_ros_commands(sub))
     return parser
 
 
-COMMANDS = {"run": _cmd_run, "tree": _cmd_tree}
+COMMANDS: dict[str, Callable[[argparse.Namespace], int]] = {"run": _cmd_run, "tree": _cmd_tree}
 
 
 def main(argv: Sequence[str] | None = None) -> int:

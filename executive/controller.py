@@ -25,7 +25,16 @@ from py_trees.common import Status
 
 from executive.methods import MethodSpec
 from executive.mission import MissionOutcome, MissionVerdict
-from executive.plan import ExploreTask, GoToTask, MemorySummary, Plan, Subtask, SubtaskEvent, Target
+from executive.plan import (
+    ExploreTask,
+    GoToTask,
+    MemorySummary,
+    Plan,
+    Subtask,
+    SubtaskEvent,
+    Target,
+    objects_for_target,
+)
 from executive.planner import TaskPlanner
 from executive.reasoners.protocol import Candidate
 from memory.scene_graph import ObjectNode
@@ -39,6 +48,10 @@ from trees.subtrees.go_to import build_go_to
 from trees.subtrees.mission import swap_subtask
 
 log = logging.getLogger(__name__)
+
+# Mission times are float sums of tick periods (ten 0.1 s ticks make 0.9999999999999999 s): a
+# shortfall this small is rounding, not time still to wait, seconds.
+_TIME_EPS_S = 1e-9
 
 
 @dataclass(frozen=True)
@@ -191,6 +204,17 @@ class PlanController:
         summary["objects"] = objects
         return MemorySummary.model_validate(summary)
 
+    def candidate_for(self, targets: Sequence[TargetLike]) -> str | None:
+        """A ready candidate (or verified node) for one of ``targets`` as the planner sees memory."""
+        summary = self.memory_summary()
+        for target in targets:
+            if not isinstance(target, Target):
+                continue
+            for obj in objects_for_target(target, summary):
+                if obj.status in ("candidate", "verified"):
+                    return f"{target.name}: {obj.label} ({obj.node_id}, {obj.confidence:.2f})"
+        return None
+
     # --- internals ---------------------------------------------------------------------------
 
     def _submit(self, kind: str, fn: Callable[..., Plan], *args: Any) -> None:
@@ -204,7 +228,7 @@ class PlanController:
         assert self._pending is not None
         latency = self.params.sim_latency_s
         if latency is not None:
-            if self.ctx.clock.now() - self._pending_t < latency:
+            if self.ctx.clock.now() - self._pending_t < latency - _TIME_EPS_S:
                 return None
             concurrent.futures.wait([self._pending], timeout=self.params.wait_timeout_s)
         if not self._pending.done():
@@ -252,7 +276,7 @@ class PlanController:
             params = VerifyTargetParams(sim_latency_s=self.params.sim_latency_s)
             return build_go_to(self.ctx, plan.target(subtask.target), self.verifier, params, ready=self.ready)
         targets = [plan.target(name) for name in subtask.for_targets]
-        return build_search(self.ctx, self.policy, targets, self.method.candidate)
+        return build_search(self.ctx, self.policy, targets, self.method.candidate, check=self.candidate_for)
 
     def _install(self, subtree: py_trees.behaviour.Behaviour, subtask: Subtask | None) -> None:
         old = self.slot.children[0].name

@@ -162,7 +162,10 @@ class MissionExecutive:
         self._controller = controller
         self._ctx = ctx
         self._tree = py_trees.trees.BehaviourTree(root)
-        self._tree.setup(timeout=15.0)
+        # py_trees enforces a setup timeout with SIGALRM, which only the main thread may use (a ROS
+        # node runs missions on a worker thread).
+        on_main = threading.current_thread() is threading.main_thread()
+        self._tree.setup(timeout=15.0 if on_main else py_trees.common.Duration.INFINITE)
         self._observers = list(observers or [])
 
     def cancel(self) -> None:

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 from py_trees.common import Status
@@ -28,23 +28,40 @@ class CandidateParams:
     need_caption: bool = True
 
 
+CandidateCheck = Callable[[Sequence[TargetLike]], str | None]
+"""``check(targets) -> description of a candidate, or None``: the planner's own view of memory."""
+
+
 class IsCandidateFound(MissionBehaviour):
     """SUCCESS when some target of ``targets`` has a candidate node: seen close up (a caption)
-    with at least ``min_confidence``, or at least ``strong_confidence`` from anywhere."""
+    with at least ``min_confidence``, or at least ``strong_confidence`` from anywhere.
+
+    With ``check`` the question is put to the mission's planner view instead (the controller
+    passes one), so that "a candidate was found" means exactly what the planner will act on.
+    """
 
     def __init__(
         self,
         ctx: MissionContext,
         targets: Sequence[TargetLike],
         params: CandidateParams | None = None,
+        check: CandidateCheck | None = None,
         name: str = "IsCandidateFound",
     ) -> None:
         super().__init__(name, ctx)
         self.targets = list(targets)
         self.params = params or CandidateParams()
+        self.check = check
 
     def update(self) -> Status:
-        """Look at the symbolic filter's best node for each target."""
+        """Look at the symbolic filter's best node for each target (or ask ``check``)."""
+        if self.check is not None:
+            if not self.targets:
+                self.feedback_message = "no targets"
+                return Status.FAILURE
+            found = self.check(self.targets)
+            self.feedback_message = found or "no candidate yet"
+            return Status.SUCCESS if found else Status.FAILURE
         graph = self.ctx.need_semantic().graph
         p = self.params
         for target in self.targets:

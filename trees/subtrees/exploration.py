@@ -28,7 +28,7 @@ from trees.actions.compute_path_to_goal import ComputePathToGoal
 from trees.actions.follow_path import FollowPath, FollowPathParams
 from trees.actions.select_frontier_goal import FrontierPolicy, SelectFrontierGoal
 from trees.actions.update_frontiers import UpdateFrontiers
-from trees.conditions.is_candidate_found import CandidateParams, IsCandidateFound
+from trees.conditions.is_candidate_found import CandidateCheck, CandidateParams, IsCandidateFound
 from trees.conditions.is_exploration_complete import IsExplorationComplete
 from trees.conditions.is_goal_still_valid import IsGoalStillValid
 from trees.conditions.is_path_clear import IsPathClear
@@ -59,6 +59,7 @@ def build_search(
     candidate_params: CandidateParams | None = None,
     follow_params: FollowPathParams | None = None,
     name: str = "Explore",
+    check: CandidateCheck | None = None,
 ) -> py_trees.behaviour.Behaviour:
     """The ``explore`` subtask: explore (frontiers and instance points, by ``policy``) until a
     candidate for one of ``targets`` appears (SUCCESS) or nothing is left to explore (FAILURE).
@@ -81,7 +82,7 @@ def build_search(
     return py_trees.composites.Selector(
         f"{name}:{label}",
         memory=False,
-        children=[IsCandidateFound(ctx, targets, candidate_params), explore_on],
+        children=[IsCandidateFound(ctx, targets, candidate_params, check), explore_on],
     )
 
 
