@@ -1,0 +1,251 @@
+"""The visibility-graph planner facade: map updates, typed queries, path checks and the grid fallback."""
+
+from __future__ import annotations
+
+import logging
+import math
+
+import cv2
+import numpy as np
+import numpy.typing as npt
+
+from memory.occupancy import GridUpdate, OccupancyGrid
+from skills.planning.costmap import CellBox, Costmap
+from skills.planning.endpoints import Endpoints, resolve_endpoints
+from skills.planning.graph_search import GOAL, START, astar
+from skills.planning.grid_astar import plan_on_grid, world_path
+from skills.planning.params import PlannerParams
+from skills.planning.results import PlanErrorCode, PlannerNotReadyError, PlanResult
+from skills.planning.visibility_graph import GraphUpdateStats, VisibilityGraph
+
+logger = logging.getLogger(__name__)
+
+FloatArray = npt.NDArray[np.float64]
+
+
+class VisibilityGraphPlanner:
+    """FAR-style planner: a visibility graph over convex obstacle corners, updated tile by tile.
+
+    Call :meth:`update` with every map change (``None`` for a full build), then :meth:`plan`.
+
+    Args:
+        params: planner parameters.
+    """
+
+    def __init__(self, params: PlannerParams | None = None) -> None:
+        self.params = params or PlannerParams()
+        self._costmap: Costmap | None = None
+        self._graph: VisibilityGraph | None = None
+        self._labels: dict[bool, npt.NDArray[np.int32]] = {}
+        self.last_update: GraphUpdateStats | None = None
+
+    # ------------------------------------------------------------------------------ accessors
+    @property
+    def costmap(self) -> Costmap:
+        """The current costmap (raises :class:`PlannerNotReadyError` before the first update)."""
+        if self._costmap is None:
+            raise PlannerNotReadyError("VisibilityGraphPlanner.update() has not been called")
+        return self._costmap
+
+    @property
+    def graph(self) -> VisibilityGraph:
+        """The current visibility graph (raises :class:`PlannerNotReadyError` before the first update)."""
+        if self._graph is None:
+            raise PlannerNotReadyError("VisibilityGraphPlanner.update() has not been called")
+        return self._graph
+
+    # ------------------------------------------------------------------------------- updating
+    def update(self, grid: OccupancyGrid, update: GridUpdate | None = None) -> None:
+        """Bring the planner up to date with ``grid``.
+
+        Args:
+            grid: the occupancy grid (the planner keeps its own inflated copy).
+            update: what the last integration changed; ``None`` (or a grid of a new shape,
+                resolution or origin) rebuilds everything, otherwise only the touched tiles and
+                the edges crossing the changed cells are redone.
+        """
+        self._labels.clear()
+        if update is None or self._costmap is None or self._graph is None or not self._costmap.matches(grid):
+            self._costmap = Costmap(grid, self.params.robot_radius_m, self.params.fill_unknown_specks)
+            self._graph = self._new_graph(grid.resolution)
+            self._graph.build(self._costmap)
+            self.last_update = None
+            return
+        if update.is_empty:
+            return
+        changed = self._costmap.refresh(grid, CellBox.around(update.changed))
+        if len(changed):
+            self.last_update = self._graph.update(self._costmap, changed)
+
+    def _new_graph(self, resolution: float) -> VisibilityGraph:
+        p = self.params
+        return VisibilityGraph(
+            tile_cells=max(round(p.tile_size_m / resolution), 8),
+            tolerance_cells=p.simplify_tolerance_m / resolution,
+            max_edge_cells=p.max_edge_length_m / resolution,
+            unknown_cost_factor=p.unknown_cost_factor,
+            unknown_tolerance_cells=p.unknown_simplify_tolerance_m / resolution,
+        )
+
+    # ------------------------------------------------------------------------------- planning
+    def plan(
+        self, start_xy: npt.ArrayLike, goal_xy: npt.ArrayLike, attempt_unknown: bool | None = None
+    ) -> PlanResult:
+        """Shortest path from ``start_xy`` to ``goal_xy`` (``(x, y)`` metres, map frame).
+
+        Args:
+            start_xy: the robot position. Inside the inflation margin it is snapped to the nearest
+                traversable cell within ``start_snap_radius_m``; the path then starts with the short
+                escape segment from the asked start to that cell.
+            goal_xy: the goal position.
+            attempt_unknown: plan through unknown space at ``unknown_cost_factor``; None uses
+                ``params.attempt_unknown``.
+
+        Returns:
+            The path (first point = asked start, last = asked goal) or an error code and message.
+        """
+        costmap, graph = self.costmap, self.graph
+        attempt = self.params.attempt_unknown if attempt_unknown is None else attempt_unknown
+        ep = resolve_endpoints(
+            costmap,
+            start_xy,
+            goal_xy,
+            attempt,
+            self.params.start_snap_radius_m,
+            self.params.goal_snap_radius_m,
+        )
+        if isinstance(ep, PlanResult):
+            return ep
+        direct = float(graph.edge_costs(costmap, ep.start[None], ep.goal[None], attempt)[0])
+        direct_len = float(np.linalg.norm(ep.goal - ep.start))
+        if ep.start_cell == ep.goal_cell or (math.isfinite(direct) and direct <= direct_len):
+            return self._result(ep, np.array([ep.start, ep.goal]), start_xy, goal_xy, "direct")
+        start_edges = self._connect(ep.start, attempt)
+        goal_edges = self._connect(ep.goal, attempt)
+        heuristic = np.zeros(graph.capacity)
+        live = graph.usable(attempt)
+        heuristic[live] = np.hypot(graph.pos[live, 0] - ep.goal[0], graph.pos[live, 1] - ep.goal[1])
+        found = astar(graph.adjacency(attempt), heuristic.tolist(), start_edges, goal_edges, direct)
+        if found.found:
+            pts = self._shortcut(np.array([self._point(ep, n) for n in found.nodes]), attempt)
+            if self.path_clear_grid(pts, attempt):
+                return self._result(ep, pts, start_xy, goal_xy, "visibility graph")
+            logger.warning("visibility-graph path failed the grid check; falling back to grid A*")
+        return self._fallback(ep, attempt, start_xy, goal_xy)
+
+    def _point(self, ep: Endpoints, node: int) -> FloatArray:
+        if node == START:
+            return ep.start
+        if node == GOAL:
+            return ep.goal
+        return self.graph.pos[node]
+
+    def _connect(self, point: FloatArray, attempt: bool) -> dict[int, float]:
+        """Edges from ``point`` (grid coordinates) to every node it sees tangentially (any range).
+
+        Unlike node-to-node edges these are not limited to ``max_edge_length_m``: the query's
+        first and last legs may cross open space to a far corner.
+        """
+        return self._visible(self.graph.usable(attempt), point, attempt)
+
+    def _shortcut(self, pts: FloatArray, attempt: bool) -> FloatArray:
+        """Greedy string pulling: from each kept point, jump to the farthest later one it sees.
+
+        Node-to-node edges are range-limited, so in open space the graph path may chain through
+        extra corners; a direct segment is taken when it costs no more than the chain it replaces.
+        """
+        if len(pts) <= 2:
+            return pts
+        graph, costmap = self.graph, self.costmap
+        steps = graph.edge_costs(costmap, pts[:-1], pts[1:], attempt)
+        along = np.concatenate(([0.0], np.cumsum(steps)))
+        keep = [0]
+        i = 0
+        while i < len(pts) - 1:
+            later = np.arange(i + 2, len(pts))
+            nxt = i + 1
+            if len(later):
+                direct = graph.edge_costs(
+                    costmap, np.broadcast_to(pts[i], (len(later), 2)), pts[later], attempt
+                )
+                ok = direct <= along[later] - along[i] + 1e-9
+                if ok.any():
+                    nxt = int(later[np.flatnonzero(ok)[-1]])
+            keep.append(nxt)
+            i = nxt
+        return pts[keep]
+
+    def _visible(self, ids: npt.NDArray[np.int64], point: FloatArray, attempt: bool) -> dict[int, float]:
+        graph = self.graph
+        if len(ids) == 0:
+            return {}
+        pts = np.broadcast_to(point, (len(ids), 2))
+        ids = ids[graph.tangent_at(ids, pts)]
+        if len(ids) == 0:
+            return {}
+        cost = graph.edge_costs(self.costmap, np.broadcast_to(point, (len(ids), 2)), graph.pos[ids], attempt)
+        ok = np.isfinite(cost)
+        return dict(zip(ids[ok].tolist(), cost[ok].tolist(), strict=True))
+
+    def path_clear_grid(self, grid_pts: FloatArray, attempt: bool) -> bool:
+        """Whether every segment of a grid-coordinate polyline is clear in the current costmap."""
+        if len(grid_pts) < 2:
+            return True
+        return bool(self.costmap.checker.clear(grid_pts[:-1], grid_pts[1:], attempt).all())
+
+    def path_blocked(self, path_xy: npt.ArrayLike, attempt_unknown: bool | None = None) -> bool:
+        """Whether a previously returned map-frame path now touches a blocked cell (re-plan then).
+
+        An attempt through unknown space is blocked once the map reveals an obstacle on it. The
+        segment from a snapped start to its free cell is not checked: the robot is already there.
+
+        Args:
+            path_xy: ``(N, 2)`` waypoints, metres, map frame (as returned by :meth:`plan`).
+            attempt_unknown: whether unknown cells count as traversable; None uses the params.
+        """
+        attempt = self.params.attempt_unknown if attempt_unknown is None else attempt_unknown
+        pts = self.costmap.to_grid(np.asarray(path_xy, dtype=np.float64).reshape(-1, 2))
+        h, w = self.costmap.shape
+        if len(pts) >= 2 and not self.costmap.traversable(attempt)[_cell_of(pts[0], h, w)]:
+            pts = pts[1:]
+        inside = (pts >= 0).all(axis=1) & (pts[:, 0] < h) & (pts[:, 1] < w)
+        if not inside.all():
+            return True
+        return not self.path_clear_grid(pts, attempt)
+
+    def _result(
+        self, ep: Endpoints, grid_pts: FloatArray, start_xy: npt.ArrayLike, goal_xy: npt.ArrayLike, how: str
+    ) -> PlanResult:
+        world = world_path(self.costmap, ep, grid_pts, start_xy, goal_xy)
+        note = f"{how}; {ep.note}" if ep.note else how
+        return PlanResult.success(world, note)
+
+    def _fallback(
+        self, ep: Endpoints, attempt: bool, start_xy: npt.ArrayLike, goal_xy: npt.ArrayLike
+    ) -> PlanResult:
+        labels = self._components(attempt)
+        if labels[ep.start_cell] != labels[ep.goal_cell]:
+            return PlanResult.failure(PlanErrorCode.NO_PATH, "start and goal are not connected on the grid")
+        if not self.params.fallback_to_grid:
+            return PlanResult.failure(
+                PlanErrorCode.NO_PATH, "visibility graph found no path (fallback disabled)"
+            )
+        logger.info("visibility graph found no path between connected cells; running grid A*")
+        result = plan_on_grid(self.costmap, ep, attempt, self.params.unknown_cost_factor, start_xy, goal_xy)
+        if not result.ok:
+            return result
+        return PlanResult.success(
+            result.path, f"grid A* fallback; {result.message}" if result.message else "grid A* fallback"
+        )
+
+    def _components(self, attempt: bool) -> npt.NDArray[np.int32]:
+        """4-connected components of the traversable cells (what 8-moves without corner cutting connect)."""
+        if attempt not in self._labels:
+            mask = self.costmap.traversable(attempt).astype(np.uint8)
+            _, labels = cv2.connectedComponents(mask, connectivity=4)
+            self._labels[attempt] = np.asarray(labels, dtype=np.int32)
+        return self._labels[attempt]
+
+
+def _cell_of(rc: FloatArray, h: int, w: int) -> tuple[int, int]:
+    return min(max(math.floor(rc[0]), 0), h - 1), min(max(math.floor(rc[1]), 0), w - 1)
