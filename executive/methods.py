@@ -1,12 +1,14 @@
 """The methods compared in the benchmark (DESIGN.md names), as settings over the same behaviours.
 
-| method               | targets          | frontier policy              | instances | verification        |
-|----------------------|------------------|------------------------------|-----------|---------------------|
-| `vlnav`              | reasoner         | NeSy (S_VL x S_unknown + S_dist) | yes   | reasoner (captions) |
-| `vlnav-no-ibtp`      | reasoner         | NeSy                         | no        | reasoner            |
-| `vlnav-no-curiosity` | reasoner         | S_VL only                    | yes       | reasoner            |
-| `vlfm`               | literal nouns    | value map                    | no        | none: report on detection |
-| `frontier`           | literal nouns    | closest frontier             | no        | none: report on detection |
+| method               | targets       | frontier policy                  | instances | verification |
+|----------------------|---------------|----------------------------------|-----------|--------------|
+| `vlnav`              | reasoner      | NeSy (S_VL x S_unknown + S_dist) | yes       | reasoner     |
+| `vlnav-no-ibtp`      | reasoner      | NeSy                             | no        | reasoner     |
+| `vlnav-no-curiosity` | reasoner      | S_VL only                        | yes       | reasoner     |
+| `vlfm`               | literal nouns | value map                        | no        | none (*)     |
+| `frontier`           | literal nouns | closest frontier                 | no        | none (*)     |
+
+(*) report on detection: the most confident candidate is taken without a check.
 
 Every method uses the same simulator, detector, seeds and limits.
 """

@@ -14,10 +14,12 @@ Two kinds of mission:
 
 from __future__ import annotations
 
+import dataclasses
+import json
 import logging
 import os
 import time
-from concurrent.futures import ThreadPoolExecutor
+from concurrent.futures import Executor, ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -193,21 +195,13 @@ def run_in_simulation(config: SimRunConfig) -> SimRunOutput:
             method = get_method(config.method)
             ctx.semantic = _semantic_memory(scene, grid, config, folder, method)
             task_planner = _task_planner(method)
-            policy = _policy(method, ctx)
-            root, slot = build_mission_root(ctx, build_search(ctx, policy, [], name="ExploreWhilePlanning"))
-            controller = PlanController(
-                config.instruction,
-                task_planner,
-                method,
-                ctx,
-                slot,
-                policy,
-                worker,
-                ControllerParams(sim_latency_s=config.reasoner_latency_s),
+            root, controller = build_plan_mission(
+                ctx, config.instruction, method, task_planner, worker, config.reasoner_latency_s
             )
             executive.setup(ctx, root, observers, controller, provided_keys=(ctx.keys.prompts,))
         else:
             executive.setup(ctx, build_exploration(ctx, ClosestFrontierPolicy()), observers)
+        _write_run_config(folder, config)
         result = executive.run()
         coverage = exploration_coverage(scene, grid, radius)
         judgement = None
@@ -223,6 +217,40 @@ def run_in_simulation(config: SimRunConfig) -> SimRunOutput:
         for key in ctx.keys.all():
             py_trees.blackboard.Blackboard.unset(key)
     return SimRunOutput(record, result, run_dir, coverage, grid.explored_area_m2(), judgement)
+
+
+def build_plan_mission(
+    ctx: MissionContext,
+    instruction: str,
+    method: MethodSpec,
+    planner: TaskPlanner,
+    worker: Executor,
+    reasoner_latency_s: float | None,
+) -> tuple[py_trees.behaviour.Behaviour, PlanController]:
+    """The mission root and its plan controller for ``instruction`` (``ctx.semantic`` must be set).
+
+    Shared by the simulator runner and the ROS 2 node: the robot exploring while the first plan
+    is computed, then the plan's subtasks swapped in by the controller.
+    """
+    policy = _policy(method, ctx)
+    root, slot = build_mission_root(ctx, build_search(ctx, policy, [], name="ExploreWhilePlanning"))
+    controller = PlanController(
+        instruction,
+        planner,
+        method,
+        ctx,
+        slot,
+        policy,
+        worker,
+        ControllerParams(sim_latency_s=reasoner_latency_s),
+    )
+    return root, controller
+
+
+def _write_run_config(folder: RunFolder, config: SimRunConfig) -> None:
+    """``run.json``: everything needed to run the same mission again (``vlnav replay``)."""
+    data = {k: (str(v) if isinstance(v, Path) else v) for k, v in dataclasses.asdict(config).items()}
+    (folder.path / "run.json").write_text(json.dumps(data, indent=2) + "\n")
 
 
 def _semantic_memory(

@@ -17,5 +17,5 @@ def test_draws_the_exploration_tree_in_every_format(tmp_path, suffix) -> None:
 
 
 def test_unknown_format_is_a_clear_error(tmp_path) -> None:
-    with pytest.raises(ValueError, match="unknown tree format '.gif'"):
+    with pytest.raises(ValueError, match=r"unknown tree format '\.gif'"):
         draw_tree_file("apartment_1", "", tmp_path / "tree.gif")

@@ -36,6 +36,6 @@ def test_a_read_with_a_writer_passes(make_ctx) -> None:
 def test_a_read_without_a_writer_is_caught_at_build_time(make_ctx) -> None:
     ctx = make_ctx()
     root = py_trees.composites.Sequence("root", memory=False, children=[_Reader(ctx, ctx.keys.path)])
-    with pytest.raises(BlackboardContractError, match="path.*Reader"):
+    with pytest.raises(BlackboardContractError, match=r"path.*Reader"):
         check_blackboard_contract(root)
     check_blackboard_contract(root, provided=[ctx.keys.path])
