@@ -9,13 +9,19 @@ subtree replaces it. The mission succeeds when every target is reported.
 Reasoner answers never block a tick. In simulation (``sim_latency_s`` set) an answer is applied
 exactly ``sim_latency_s`` mission seconds after the call — waiting for the worker if it is slower —
 so that a run is reproducible whatever the wall-clock speed of the model.
+
+Per-target time budgets (``ControllerParams.target_budgets_s``, from a mission file): a target
+still unreported when its budget runs out is *given up*: a ``target_given_up`` event is emitted,
+a running subtask that serves only given-up targets is preempted (and replanned), later plans are
+compiled without the work for given-up targets, and the mission goes on with the others. It ends
+when every target is reported or given up: FAILED with cause ``timeout`` if any was given up.
 """
 
 from __future__ import annotations
 
 import concurrent.futures
 import logging
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Collection, Sequence
 from concurrent.futures import Executor, Future
 from dataclasses import dataclass
 from typing import Any, Literal
@@ -23,6 +29,7 @@ from typing import Any, Literal
 import py_trees
 from py_trees.common import Status
 
+from executive.episode import FailureCause
 from executive.methods import MethodSpec
 from executive.mission import MissionOutcome, MissionVerdict
 from executive.plan import (
@@ -33,6 +40,7 @@ from executive.plan import (
     Subtask,
     SubtaskEvent,
     Target,
+    normalise_name,
     objects_for_target,
 )
 from executive.planner import TaskPlanner
@@ -64,11 +72,15 @@ class ControllerParams:
         wait_timeout_s: wall seconds to wait for a late answer before the call counts as failed.
         max_replans: a mission that replans more often is stuck in a loop and fails
             (``reasoner_failure``) rather than spinning until its deadline.
+        target_budgets_s: per-target time budgets, ``(name, seconds)`` pairs: a plan target whose
+            name or one of whose prompts is ``name`` (case- and space-insensitive) and that is not
+            reported ``seconds`` of mission time after the start is given up (module docstring).
     """
 
     sim_latency_s: float | None = 1.0
     wait_timeout_s: float = 120.0
     max_replans: int = 200
+    target_budgets_s: tuple[tuple[str, float], ...] = ()
 
 
 class PlannerVerifier:
@@ -137,27 +149,38 @@ class PlanController:
         self._pending_kind = ""
         self._pending_t = 0.0
         self._explore_failed = False
+        self.given_up: dict[str, float] = {}
+        """Given-up target name -> mission seconds after the start when it was given up."""
+        self.unmatched_budgets: list[str] = []
+        """Budget names that matched no target of the first plan."""
+        self._t0 = 0.0
 
     # --- MissionController -------------------------------------------------------------------
 
     def start(self, tree: py_trees.trees.BehaviourTree, ctx: MissionContext) -> None:
         """Ask for the first plan; keep exploring meanwhile."""
+        self._t0 = ctx.clock.now()
         self._write(ctx.keys.prompts, [])
         self._submit("first_plan", self.planner.first_plan, self.instruction, self.memory_summary())
 
     def after_tick(self, tree: py_trees.trees.BehaviourTree, ctx: MissionContext) -> MissionVerdict | None:
-        """Apply a ready plan, or replan when the current subtask has finished."""
-        if self.plan is not None and self._all_reported():
-            return MissionVerdict(MissionOutcome.SUCCEEDED)
+        """Apply a ready plan, or replan when the current subtask has finished (or was given up)."""
+        if self.plan is not None:
+            self._check_budgets()
+            verdict = self._finished()
+            if verdict is not None:
+                return verdict
         if self._pending is not None:
             return self._collect()
         current = self.slot.children[0]
-        if self.subtask is not None and current.status in (Status.SUCCESS, Status.FAILURE):
+        ended = current.status in (Status.SUCCESS, Status.FAILURE)
+        given_up = not ended and self.subtask is not None and self._serves_only_given_up(self.subtask)
+        if self.subtask is not None and (ended or given_up):
             outcome: Literal["succeeded", "failed"] = (
                 "succeeded" if current.status == Status.SUCCESS else "failed"
             )
-            self._explore_failed = isinstance(self.subtask, ExploreTask) and outcome == "failed"
-            reason = _deepest_feedback(current)
+            self._explore_failed = isinstance(self.subtask, ExploreTask) and ended and outcome == "failed"
+            reason = "the time budget of its targets ran out" if given_up else _deepest_feedback(current)
             event = SubtaskEvent(subtask=self.subtask, outcome=outcome, reason=reason[:500])
             ctx.emit("subtask_ended", kind=self.subtask.kind, outcome=outcome, reason=reason)
             if self.replans >= self.params.max_replans:
@@ -257,16 +280,28 @@ class PlanController:
             done=plan.done,
             reasoning=plan.reasoning,
         )
-        if self._all_reported():
-            return MissionVerdict(MissionOutcome.SUCCEEDED)
-        if not plan.subtasks:
+        if self.params.target_budgets_s and self._pending_kind == "first_plan":
+            self._note_unmatched_budgets(plan)
+        verdict = self._finished()
+        if verdict is not None:
+            return verdict
+        subtasks = drop_given_up(plan, self.given_up)
+        outstanding = self._outstanding()
+        if not subtasks and self.given_up and outstanding:
+            # The plan only had work for given-up targets: look for the others.
+            subtasks = [
+                ExploreTask(
+                    prompts=list(dict.fromkeys(p for t in outstanding for p in t.prompts)),
+                    for_targets=[t.name for t in outstanding],
+                )
+            ]
+        if not subtasks:
             return MissionVerdict(MissionOutcome.FAILED, None)
-        first = plan.subtasks[0]
+        first = subtasks[0]
         if self._explore_failed and isinstance(first, ExploreTask):
             # Exploration is exhausted and the plan has nothing else: there is nowhere left to look.
             self.ctx.emit("exploration_exhausted", targets=first.for_targets)
             return MissionVerdict(MissionOutcome.FAILED, None)
-        outstanding = [t for t in plan.targets if t.name not in self.ctx.need_semantic().reported_targets()]
         self._write(self.ctx.keys.prompts, list(dict.fromkeys(p for t in outstanding for p in t.prompts)))
         self._install(self._compile(first, plan), first)
         return None
@@ -290,10 +325,44 @@ class PlanController:
         self._write(self.ctx.keys.subtask, subtask)
         self.ctx.emit("subtree_swapped", old=old, new=subtree.name)
 
-    def _all_reported(self) -> bool:
+    def _outstanding(self) -> list[Target]:
+        """The plan's targets neither reported nor given up."""
         assert self.plan is not None
         reported = self.ctx.need_semantic().reported_targets()
-        return all(t.name in reported for t in self.plan.targets)
+        return [t for t in self.plan.targets if t.name not in reported and t.name not in self.given_up]
+
+    def _finished(self) -> MissionVerdict | None:
+        """The verdict once every target is reported or given up, else None."""
+        if self._outstanding():
+            return None
+        if self.given_up:
+            return MissionVerdict(MissionOutcome.FAILED, FailureCause.TIMEOUT.value)
+        return MissionVerdict(MissionOutcome.SUCCEEDED)
+
+    def _check_budgets(self) -> None:
+        """Give up every outstanding target whose time budget has run out."""
+        budgets = self.params.target_budgets_s
+        if not budgets:
+            return
+        elapsed = self.ctx.clock.now() - self._t0
+        for target in self._outstanding():
+            budget = budget_for(target, budgets)
+            if budget is not None and elapsed >= budget - _TIME_EPS_S:
+                self.given_up[target.name] = round(elapsed, 3)
+                self.ctx.emit("target_given_up", target=target.name, budget_s=budget, t=round(elapsed, 3))
+
+    def _serves_only_given_up(self, subtask: Subtask) -> bool:
+        gone = {normalise_name(name) for name in self.given_up}
+        if isinstance(subtask, GoToTask):
+            return normalise_name(subtask.target) in gone
+        return all(normalise_name(name) in gone for name in subtask.for_targets)
+
+    def _note_unmatched_budgets(self, plan: Plan) -> None:
+        for name, budget in self.params.target_budgets_s:
+            probe = [(name, budget)]
+            if not any(budget_for(target, probe) is not None for target in plan.targets):
+                self.unmatched_budgets.append(name)
+                self.ctx.emit("target_budget_unmatched", name=name, targets=[t.name for t in plan.targets])
 
     def _explored_fraction(self) -> float:
         grid = self.ctx.grid
@@ -302,6 +371,46 @@ class PlanController:
     @staticmethod
     def _write(key: str, value: object) -> None:
         py_trees.blackboard.Blackboard.set(key, value)
+
+
+def budget_for(target: Target, budgets: Sequence[tuple[str, float]]) -> float | None:
+    """The time budget (seconds) of ``target``: the first budget naming it or one of its prompts."""
+    names = {normalise_name(target.name), *(normalise_name(p) for p in target.prompts)}
+    for name, seconds in budgets:
+        if normalise_name(name) in names:
+            return seconds
+    return None
+
+
+def drop_given_up(plan: Plan, given_up: Collection[str]) -> list[Subtask]:
+    """``plan.subtasks`` without the work for the ``given_up`` targets (names, case-insensitive).
+
+    A ``go_to`` for a given-up target is dropped; an ``explore`` loses the given-up targets from
+    ``for_targets`` (dropped when none is left) and the prompts only they use (it keeps its
+    targets' own prompts when nothing else is left).
+    """
+    gone = {normalise_name(name) for name in given_up}
+    if not gone:
+        return list(plan.subtasks)
+    kept = [t for t in plan.targets if normalise_name(t.name) not in gone]
+    kept_prompts = {normalise_name(p) for t in kept for p in t.prompts}
+    gone_prompts = {
+        normalise_name(p) for t in plan.targets if normalise_name(t.name) in gone for p in t.prompts
+    } - kept_prompts
+    subtasks: list[Subtask] = []
+    for subtask in plan.subtasks:
+        if isinstance(subtask, GoToTask):
+            if normalise_name(subtask.target) not in gone:
+                subtasks.append(subtask)
+            continue
+        for_targets = [name for name in subtask.for_targets if normalise_name(name) not in gone]
+        if not for_targets:
+            continue
+        prompts = [p for p in subtask.prompts if normalise_name(p) not in gone_prompts]
+        if not prompts:
+            prompts = list(dict.fromkeys(p for name in for_targets for p in plan.target(name).prompts))
+        subtasks.append(ExploreTask(prompts=prompts, for_targets=for_targets, room_hint=subtask.room_hint))
+    return subtasks
 
 
 def _describe(subtask: Subtask) -> str:

@@ -13,9 +13,9 @@ from pydantic import ValidationError
 from executive.plan import ExploreTask, GoToTask, MemoryObject, MemorySummary, Plan, SubtaskEvent, Target
 from executive.planner import PlannerError, PlannerErrorCode, PlannerParams, TaskPlanner
 from executive.reasoners.embedded import EmbeddedReasoner
-from executive.reasoners.embeddings import hashing_embedder
 from executive.reasoners.fake import ScriptedReasoner
 from executive.reasoners.protocol import Candidate, Verification
+from skills.embeddings import HashingEmbedder
 
 INSTRUCTION = "It is raining. Find an umbrella and shoes."
 UMBRELLA = Target(name="umbrella", prompts=["umbrella"])
@@ -59,7 +59,7 @@ def _ticks() -> Any:
 @pytest.fixture(scope="module")
 def embedded() -> EmbeddedReasoner:
     # The symbolic paths only: cue words, refinement and replanning need no MiniLM.
-    return EmbeddedReasoner(embedder=hashing_embedder())
+    return EmbeddedReasoner(embedder=HashingEmbedder())
 
 
 def test_a_valid_first_plan_is_accepted_and_recorded() -> None:

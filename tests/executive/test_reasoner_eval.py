@@ -20,8 +20,8 @@ from executive.reasoner_eval import (
     score_case,
 )
 from executive.reasoners.embedded import EmbeddedReasoner
-from executive.reasoners.embeddings import shared_embedder
 from executive.reasoners.knowledge import default_knowledge
+from skills.embeddings import shared_embedder
 
 # Measured with `python -m executive.reasoner_eval`: seen 49/49 = 1.000, unseen 13/21 = 0.619.
 UNSEEN_MEASURED = 13 / 21

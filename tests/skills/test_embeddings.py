@@ -1,8 +1,10 @@
-"""Tests of skills.embeddings: the offline MiniLM wrapper, its cache, and the hashing test double."""
+"""Tests of skills.embeddings: the offline MiniLM wrapper, its caches, and the hashing test double."""
 
 from __future__ import annotations
 
+import multiprocessing
 import sys
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -12,10 +14,14 @@ from hypothesis import strategies as st
 
 from skills.embeddings import (
     MINILM_DIM,
+    DirectEncoder,
     Embedder,
+    EmbedderParams,
     EmbeddingUnavailable,
     HashingEmbedder,
     TextEmbedder,
+    cosine,
+    disk_cache_from_environment,
     minilm_model_path,
     shared_embedder,
 )
@@ -95,6 +101,24 @@ def test_similarity_matrix_matches_pairwise_similarity(minilm: TextEmbedder) -> 
             assert matrix[i, j] == pytest.approx(minilm.similarity(x, y), abs=1e-5)
 
 
+def test_the_direct_encoder_matches_sentence_transformers(minilm: TextEmbedder) -> None:
+    encoder = minilm.encoder
+    assert isinstance(encoder, DirectEncoder)
+    texts = [
+        "Today's weather report indicates rain.",
+        "yellow rubber waterproof rain boots",
+        "x",
+        "a tall white trash bin next to the kitchen counter",
+        "umbrella",
+    ]
+    reference = encoder.model.encode(texts, normalize_embeddings=True, convert_to_numpy=True)
+    # Batches of 2 exercise the length-sorted chunking and the reordering back.
+    np.testing.assert_allclose(encoder.encode(texts, batch_size=2), reference, atol=1e-5)
+    np.testing.assert_allclose(minilm.embed_bank(texts), reference, atol=1e-5)
+    np.testing.assert_allclose(minilm.embed(texts), reference, atol=1e-5)
+    assert cosine(minilm.embed(texts[:1]), minilm.embed_bank(texts))[0, 0] == pytest.approx(1.0, abs=1e-5)
+
+
 # ------------------------------------------------------------------------------- wrapper, no model
 
 
@@ -111,8 +135,6 @@ def test_wrapper_normalises_batches_and_encodes_each_text_once() -> None:
 
 
 def test_cache_drops_the_least_recently_used_text() -> None:
-    from skills.embeddings import EmbedderParams
-
     encoder = CountingEncoder()
     embedder = TextEmbedder(EmbedderParams(cache_size=2), encoder=encoder)
     embedder.embed(["a"])
@@ -140,6 +162,134 @@ def test_missing_model_package_raises_a_clear_error(monkeypatch: pytest.MonkeyPa
         minilm_model_path()
     with pytest.raises(EmbeddingUnavailable):
         TextEmbedder()
+
+
+# ------------------------------------------------------------------------------- text banks, disk cache
+
+
+class RefusingEncoder:
+    """An encoder that must not be called (the cache should answer)."""
+
+    def encode(self, sentences: list[str], **kwargs: Any) -> np.ndarray:
+        raise AssertionError(f"encoded {sentences} although the cache should have answered")
+
+
+def _one_hot(texts: list[str]) -> np.ndarray:
+    """What ``CountingEncoder`` gives after normalisation: one-hot of the text length."""
+    out = np.zeros((len(texts), MINILM_DIM), dtype=np.float32)
+    for i, text in enumerate(texts):
+        out[i, len(text) % MINILM_DIM] = 1.0
+    return out
+
+
+def test_a_bank_is_encoded_whole_once_and_kept_apart_from_the_text_cache() -> None:
+    encoder = CountingEncoder()
+    embedder = TextEmbedder(encoder=encoder)
+    bank = ["umbrella", "rain jacket", "umbrella", "rain boots"]
+    vectors = embedder.embed_bank(bank)
+    assert encoder.calls == [bank]  # one pass, in order, duplicates included
+    np.testing.assert_array_equal(vectors, _one_hot(bank))
+    assert embedder.cache_stats().size == 0
+    vectors[:] = 0.0  # the caller's copy; the kept bank is untouched
+    np.testing.assert_array_equal(embedder.embed_bank(bank), _one_hot(bank))
+    assert len(encoder.calls) == 1
+    assert embedder.embed_bank([]).shape == (0, MINILM_DIM)
+    with pytest.raises(TypeError):
+        embedder.embed_bank("umbrella")
+
+
+def test_the_disk_cache_is_off_unless_asked_for(monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
+    assert EmbedderParams().disk_cache_dir is None
+    monkeypatch.delenv("VLNAV_CACHE_DIR", raising=False)
+    assert disk_cache_from_environment() is None
+    monkeypatch.setenv("VLNAV_CACHE_DIR", str(tmp_path))
+    assert disk_cache_from_environment() == tmp_path / "embeddings"
+    monkeypatch.setenv("HOME", str(tmp_path))  # where a default-on cache would go
+    monkeypatch.chdir(tmp_path)
+    TextEmbedder(encoder=CountingEncoder()).embed_bank(["a", "b"])
+    assert list(tmp_path.rglob("*.npy")) == []
+
+
+def test_banks_come_back_from_the_disk_cache_in_a_new_embedder(tmp_path: Path) -> None:
+    params = EmbedderParams(disk_cache_dir=tmp_path / "cache")
+    bank = ["umbrella", "rain jacket", "rain boots"]
+    written = TextEmbedder(params, encoder=CountingEncoder()).embed_bank(bank)
+    assert len(list((tmp_path / "cache").glob("all-MiniLM-L6-v2-384d-*.npy"))) == 1
+    read = TextEmbedder(params, encoder=RefusingEncoder()).embed_bank(bank)
+    np.testing.assert_array_equal(read, written)
+    # Another model id never reads MiniLM's file.
+    other = TextEmbedder(params, encoder=CountingEncoder(), model_id="other/model")
+    other.embed_bank(bank)
+    assert len(list((tmp_path / "cache").glob("other_model-384d-*.npy"))) == 1
+
+
+def test_bank_keys_keep_text_boundaries(tmp_path: Path) -> None:
+    params = EmbedderParams(disk_cache_dir=tmp_path)
+    first, second = ["a\nb", "c"], ["a", "b\nc"]  # the same text when joined with newlines
+    TextEmbedder(params, encoder=CountingEncoder()).embed_bank(first)
+    got = TextEmbedder(params, encoder=CountingEncoder()).embed_bank(second)
+    np.testing.assert_array_equal(got, _one_hot(second))
+    assert len(list(tmp_path.glob("*.npy"))) == 2
+
+
+@pytest.mark.parametrize("damage", ["garbage", "wrong shape", "truncated"])
+def test_a_damaged_cache_file_is_recomputed_and_replaced(tmp_path: Path, damage: str) -> None:
+    params = EmbedderParams(disk_cache_dir=tmp_path)
+    bank = ["a", "bb", "ccc"]
+    TextEmbedder(params, encoder=CountingEncoder()).embed_bank(bank)
+    (cached,) = tmp_path.glob("*.npy")
+    if damage == "garbage":
+        cached.write_bytes(b"not numpy")
+    elif damage == "wrong shape":
+        np.save(cached, np.ones((2, MINILM_DIM), dtype=np.float32))
+    else:
+        cached.write_bytes(cached.read_bytes()[:200])
+    encoder = CountingEncoder()
+    np.testing.assert_array_equal(TextEmbedder(params, encoder=encoder).embed_bank(bank), _one_hot(bank))
+    assert encoder.calls == [bank]
+    again = TextEmbedder(params, encoder=RefusingEncoder()).embed_bank(bank)  # the file was replaced
+    np.testing.assert_array_equal(again, _one_hot(bank))
+
+
+def test_an_unwritable_cache_folder_only_logs(tmp_path: Path, caplog: pytest.LogCaptureFixture) -> None:
+    blocker = tmp_path / "a file"
+    blocker.write_text("not a folder")
+    embedder = TextEmbedder(EmbedderParams(disk_cache_dir=blocker / "cache"), encoder=CountingEncoder())
+    np.testing.assert_array_equal(embedder.embed_bank(["a", "bb"]), _one_hot(["a", "bb"]))
+    assert "cannot write embedding cache" in caplog.text
+
+
+BANKS = [[f"text {i}", "x" * (i + 1), f"bank {i} end"] for i in range(12)]
+
+
+def _race_on_banks(folder: str, start: Any, failures: Any) -> None:
+    """One process of the race: for each bank, all processes start together on an empty cache."""
+    for bank in BANKS:
+        start.wait()
+        # A fresh embedder each time, so its in-memory bank cache cannot answer.
+        embedder = TextEmbedder(EmbedderParams(disk_cache_dir=Path(folder)), encoder=CountingEncoder())
+        vectors = embedder.embed_bank(bank)
+        if not np.array_equal(vectors, _one_hot(bank)):
+            failures.put(bank)
+
+
+def test_concurrent_processes_share_the_disk_cache_safely(tmp_path: Path) -> None:
+    context = multiprocessing.get_context("fork")
+    start = context.Barrier(4)
+    failures = context.Queue()
+    args = (str(tmp_path), start, failures)
+    workers = [context.Process(target=_race_on_banks, args=args) for _ in range(4)]
+    for worker in workers:
+        worker.start()
+    for worker in workers:
+        worker.join(timeout=60)
+    assert [worker.exitcode for worker in workers] == [0, 0, 0, 0]
+    assert failures.empty()
+    assert len(list(tmp_path.glob("*.npy"))) == len(BANKS)
+    assert [path.name for path in tmp_path.iterdir() if path.suffix != ".npy"] == []  # no temporaries left
+    for bank in BANKS:
+        reader = TextEmbedder(EmbedderParams(disk_cache_dir=tmp_path), encoder=RefusingEncoder())
+        np.testing.assert_array_equal(reader.embed_bank(bank), _one_hot(bank))
 
 
 # ------------------------------------------------------------------------------- hashing double

@@ -25,6 +25,10 @@ from skills.verification import (
 from trees.base import MissionBehaviour
 from trees.context import MissionContext
 
+# Mission times are float sums of tick periods (ten 0.1 s ticks make 0.9999999999999999 s): a
+# shortfall this small is rounding, not time still to wait, seconds.
+_TIME_EPS_S = 1e-9
+
 VerifierFn = Callable[[TargetLike, Sequence[CandidateView]], VerifierAnswerLike]
 
 
@@ -111,7 +115,7 @@ class VerifyTarget(MissionBehaviour):
         waited = self.ctx.clock.now() - self._started
         latency = self.params.sim_latency_s
         if latency is not None:
-            if waited < latency:
+            if waited < latency - _TIME_EPS_S:
                 self.feedback_message = f"verifying {len(self._nodes)} candidates"
                 return Status.RUNNING
             concurrent.futures.wait([self._future], timeout=self.params.timeout_s)

@@ -9,8 +9,8 @@ import pytest
 
 from executive.plan import ExploreTask, GoToTask, MemoryObject, MemorySummary, Plan, SubtaskEvent
 from executive.reasoners.embedded import EmbeddedReasoner
-from executive.reasoners.embeddings import shared_embedder
 from executive.reasoners.protocol import Candidate, Reasoner, ReasonerError
+from skills.embeddings import shared_embedder
 
 EMPTY = MemorySummary()
 
@@ -18,6 +18,19 @@ EMPTY = MemorySummary()
 @pytest.fixture(scope="module")
 def reasoner() -> EmbeddedReasoner:
     return EmbeddedReasoner(embedder=shared_embedder())
+
+
+def test_the_default_reasoner_shares_the_process_model_and_its_banks(
+    reasoner: EmbeddedReasoner, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    embedder = shared_embedder()  # what the simulated detector gets in runs (executive.runner)
+
+    def refuse(texts: list[str]) -> None:
+        raise AssertionError(f"a second reasoner re-encoded {len(texts)} texts")
+
+    monkeypatch.setattr(embedder, "_encode", refuse)
+    second = EmbeddedReasoner()  # no model load and no bank encode: both are the process's
+    assert second.embedder is reasoner.embedder is embedder
 
 
 def _names(plan: Plan) -> set[str]:

@@ -10,7 +10,9 @@ from memory.occupancy import FREE, OCCUPIED, UNKNOWN, OccupancyGrid
 from skills.planning.costmap import CellBox, Costmap, disc_kernel
 
 
-def grid_of(state: np.ndarray, resolution: float = 0.1, origin: tuple[float, float] = (0.0, 0.0)) -> OccupancyGrid:
+def grid_of(
+    state: np.ndarray, resolution: float = 0.1, origin: tuple[float, float] = (0.0, 0.0)
+) -> OccupancyGrid:
     grid = OccupancyGrid(state.shape, resolution, origin)
     grid.state[...] = state
     return grid

@@ -20,7 +20,7 @@ def test_finds_the_cheapest_path_not_the_fewest_edges() -> None:
 
 
 def test_the_direct_edge_wins_when_cheaper() -> None:
-    adjacency = {0: {}}
+    adjacency: dict[int, dict[int, float]] = {0: {}}
     path = astar(adjacency, HEURISTIC, start_edges={0: 3.0}, goal_edges={0: 3.0}, direct_cost=5.0)
     assert path.nodes == [START, GOAL] and path.cost == 5.0
     detour = astar(adjacency, HEURISTIC, start_edges={0: 1.0}, goal_edges={0: 1.0}, direct_cost=5.0)
@@ -36,3 +36,11 @@ def test_an_unreachable_goal_is_reported_not_raised() -> None:
 
 def test_no_start_edges_means_no_path() -> None:
     assert not astar({}, [], start_edges={}, goal_edges={}).found
+
+
+def test_extra_edges_join_the_graph_for_one_query() -> None:
+    adjacency: dict[int, dict[int, float]] = {0: {}, 1: {}}
+    assert not astar(adjacency, [1.0, 1.0], start_edges={0: 1.0}, goal_edges={1: 1.0}).found
+    path = astar(adjacency, [1.0, 1.0], start_edges={0: 1.0}, goal_edges={1: 1.0}, extra={0: {1: 2.0}})
+    assert path.nodes == [START, 0, 1, GOAL] and path.cost == 4.0
+    assert adjacency == {0: {}, 1: {}}  # the stored graph is untouched

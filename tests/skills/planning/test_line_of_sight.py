@@ -39,7 +39,9 @@ point = st.one_of(
 
 @settings(max_examples=150, deadline=None)
 @given(seed=st.integers(0, 2**31), a=point, b=point)
-def test_counts_match_the_brute_force_closed_square_rule(seed: int, a: tuple[float, float], b: tuple[float, float]) -> None:
+def test_counts_match_the_brute_force_closed_square_rule(
+    seed: int, a: tuple[float, float], b: tuple[float, float]
+) -> None:
     rng = np.random.default_rng(seed)
     blocked = rng.random((H, W)) < 0.08
     unknown = (rng.random((H, W)) < 0.25) & ~blocked
@@ -84,7 +86,9 @@ def test_long_batches_agree_with_single_checks() -> None:
     p0 = rng.uniform(0, [200, 300], size=(400, 2))
     p1 = rng.uniform(0, [200, 300], size=(400, 2))
     batch = checker.clear(p0, p1, allow_unknown=False)
-    single = [bool(checker.clear(a[None], b[None], allow_unknown=False)[0]) for a, b in zip(p0, p1, strict=True)]
+    single = [
+        bool(checker.clear(a[None], b[None], allow_unknown=False)[0]) for a, b in zip(p0, p1, strict=True)
+    ]
     assert batch.tolist() == single
     assert 0 < batch.sum() < len(batch)
 

@@ -34,4 +34,4 @@ def test_defaults_are_valid_and_frozen() -> None:
 )
 def test_bad_values_name_the_field(field: str, value: float) -> None:
     with pytest.raises(ValueError, match=f"PlannerParams.{field}"):
-        PlannerParams(**{field: value})
+        PlannerParams(**{field: value})  # type: ignore[arg-type]

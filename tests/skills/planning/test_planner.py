@@ -6,6 +6,7 @@ densely and each sample's cell must be traversable in the inflated grid.
 
 from __future__ import annotations
 
+import itertools
 import math
 
 import numpy as np
@@ -47,10 +48,12 @@ def free_points(planner: VisibilityGraphPlanner, rng: np.random.Generator, k: in
     return planner.costmap.to_world(picks)
 
 
-def assert_collision_free(planner: VisibilityGraphPlanner, path: np.ndarray, skip_first: bool = False) -> None:
+def assert_collision_free(
+    planner: VisibilityGraphPlanner, path: np.ndarray, skip_first: bool = False
+) -> None:
     traversable = planner.costmap.traversable(False)
     pts = planner.costmap.to_grid(path)
-    segments = list(zip(pts[:-1], pts[1:], strict=True))[1 if skip_first else 0 :]
+    segments = list(itertools.pairwise(pts))[1 if skip_first else 0 :]
     for a, b in segments:
         t = np.linspace(0.0, 1.0, max(int(np.linalg.norm(b - a) * 20), 2))
         samples = a + t[:, None] * (b - a)
@@ -58,13 +61,23 @@ def assert_collision_free(planner: VisibilityGraphPlanner, path: np.ndarray, ski
         assert traversable[cells[:, 0], cells[:, 1]].all(), f"segment {a} -> {b} crosses a blocked cell"
 
 
-@settings(max_examples=40, deadline=None)
-@given(seed=st.integers(0, 2**31))
-def test_paths_are_valid_and_no_longer_than_grid_astar(seed: int) -> None:
-    grid = random_map(seed)
-    planner, reference = VisibilityGraphPlanner(PARAMS), GridAStarPlanner(PARAMS)
+@settings(max_examples=60, deadline=None)
+@given(
+    seed=st.integers(0, 2**31),
+    radius=st.sampled_from([0.0, 0.1, 0.15, 0.3]),
+    tile=st.sampled_from([0.8, 1.6, 6.4]),
+    boxes=st.integers(3, 20),
+)
+def test_paths_are_valid_and_no_longer_than_grid_astar(
+    seed: int, radius: float, tile: float, boxes: int
+) -> None:
+    grid = random_map(seed, boxes=boxes)
+    params = PlannerParams(robot_radius_m=radius, tile_size_m=tile, start_snap_radius_m=0.3)
+    planner, reference = VisibilityGraphPlanner(params), GridAStarPlanner(params)
     planner.update(grid)
     reference.update(grid)
+    if not planner.costmap.traversable(False).any():
+        return
     rng = np.random.default_rng(seed)
     points = free_points(planner, rng, 12)
     for start, goal in zip(points[:6], points[6:], strict=True):
@@ -77,6 +90,39 @@ def test_paths_are_valid_and_no_longer_than_grid_astar(seed: int) -> None:
         assert_collision_free(planner, ours.path)
         assert ours.length_m <= 1.01 * ref.length_m + 1e-9, (ours.length_m, ref.length_m, ours.message)
         assert math.isclose(ours.length_m, float(np.linalg.norm(np.diff(ours.path, axis=0), axis=1).sum()))
+
+
+@pytest.mark.parametrize(
+    ("seed", "radius", "tile", "boxes", "size", "start", "goal"),
+    [
+        # Found by the property test (a stress run of it): a node cell shared by two corners,
+        (1534286746, 0.1, 6.4, 15, 48, (2.02898, 2.41316), (-1.56294, 2.01847)),
+        # a goal in the notch of a diagonal staircase,
+        (199410799, 0.1, 1.6, 16, 96, (6.67083, 7.88049), (7.20868, 5.45811)),
+        # a goal in the notch of a one-cell step,
+        (1891819481, 0.1, 6.4, 23, 48, (1.63875, 3.99302), (2.52515, 5.08068)),
+        # and a start in such a notch, leaving past the corner beside it.
+        (464336196, 0.1, 0.8, 14, 48, (-0.42802, 4.08172), (0.08629, 3.12031)),
+    ],
+)
+def test_corners_and_notches_that_once_cost_path_length(
+    seed: int,
+    radius: float,
+    tile: float,
+    boxes: int,
+    size: int,
+    start: tuple[float, float],
+    goal: tuple[float, float],
+) -> None:
+    params = PlannerParams(robot_radius_m=radius, tile_size_m=tile, start_snap_radius_m=0.3)
+    grid = random_map(seed, n=size, boxes=boxes)
+    planner, reference = VisibilityGraphPlanner(params), GridAStarPlanner(params)
+    planner.update(grid)
+    reference.update(grid)
+    ours, ref = planner.plan(start, goal), reference.plan(start, goal)
+    assert ours.ok and ref.ok
+    assert ours.length_m <= 1.01 * ref.length_m
+    assert_collision_free(planner, ours.path)
 
 
 def test_each_error_code_for_its_case() -> None:
@@ -158,7 +204,9 @@ def test_attempting_unknown_space_reaches_goals_there_and_pays_for_it() -> None:
     through = cheap.plan((0.5, 3.0), goal, attempt_unknown=True)
     assert through.ok
     assert math.isclose(through.length_m, 4.5)  # straight across the unknown part
-    dear = VisibilityGraphPlanner(PlannerParams(robot_radius_m=0.1, unknown_cost_factor=5.0, attempt_unknown=True))
+    dear = VisibilityGraphPlanner(
+        PlannerParams(robot_radius_m=0.1, unknown_cost_factor=5.0, attempt_unknown=True)
+    )
     dear.update(grid)
     known_first = dear.plan((0.5, 3.0), (5.0, 0.3))  # the goal is below the wall, in known space
     assert known_first.ok and dear.costmap.unknown.sum() > 0
@@ -202,7 +250,9 @@ def test_the_grid_fallback_covers_what_the_graph_misses() -> None:
         if ours.ok:  # without chains of edges, graph paths are valid but may be long
             assert_collision_free(planner, ours.path)
     assert fallbacks > 0
-    off = VisibilityGraphPlanner(PlannerParams(robot_radius_m=0.15, max_edge_length_m=0.2, fallback_to_grid=False))
+    off = VisibilityGraphPlanner(
+        PlannerParams(robot_radius_m=0.15, max_edge_length_m=0.2, fallback_to_grid=False)
+    )
     off.update(grid)
     results = [off.plan(s, g) for s, g in zip(points[:10], points[10:], strict=True)]
     assert any(r.error is PlanErrorCode.NO_PATH and "fallback disabled" in r.message for r in results)

@@ -8,7 +8,9 @@ from skills.planning.costmap import CellBox
 from skills.planning.polygons import extract_polygons, tile_nodes
 
 
-def nodes_of(blocked: np.ndarray, unknown: np.ndarray | None = None, tile: CellBox | None = None, tol: float = 0.0):
+def nodes_of(
+    blocked: np.ndarray, unknown: np.ndarray | None = None, tile: CellBox | None = None, tol: float = 0.0
+):
     unknown = np.zeros_like(blocked) if unknown is None else unknown
     h, w = blocked.shape
     return tile_nodes(blocked, unknown, tile or CellBox(0, h, 0, w), 8, tol, tol)
@@ -25,7 +27,12 @@ def test_a_rectangle_has_four_convex_corners_and_diagonal_nodes() -> None:
     assert not poly.is_hole and not poly.degenerate
     assert cell_set(poly.cells) == {(10, 12), (19, 12), (19, 29), (10, 29)}
     # Vertices sit a quarter cell inside the squares' outline.
-    assert {tuple(p) for p in poly.points.tolist()} == {(10.25, 12.25), (19.75, 12.25), (19.75, 29.75), (10.25, 29.75)}
+    assert {tuple(p) for p in poly.points.tolist()} == {
+        (10.25, 12.25),
+        (19.75, 12.25),
+        (19.75, 29.75),
+        (10.25, 29.75),
+    }
     assert poly.convex.all()
     nodes = nodes_of(blocked)
     assert cell_set(nodes.cells) == {(9, 11), (20, 11), (20, 30), (9, 30)}
@@ -33,7 +40,9 @@ def test_a_rectangle_has_four_convex_corners_and_diagonal_nodes() -> None:
     assert nodes.corner_pts[corner].tolist() == [10.0, 12.0]  # the square corner it wraps
     # Its polygon neighbours are the corners along the two sides.
     assert {tuple(nodes.prev_pts[corner]), tuple(nodes.next_pts[corner])} == {(19.75, 12.25), (10.25, 29.75)}
-    assert not nodes.always_tangent.any() and not nodes.in_unknown.any() and not nodes.on_unknown_outline.any()
+    assert (
+        not nodes.always_tangent.any() and not nodes.in_unknown.any() and not nodes.on_unknown_outline.any()
+    )
 
 
 def test_the_reflex_corner_of_an_l_shape_gets_no_node() -> None:
@@ -86,6 +95,21 @@ def test_every_step_of_a_diagonal_staircase_is_a_corner() -> None:
     assert above | below <= cell_set(nodes_of(blocked).cells)
 
 
+def test_outline_sides_look_past_one_cell_steps() -> None:
+    blocked = np.zeros((20, 20), dtype=bool)
+    for k in range(6):
+        blocked[5 + k, 5 + k] = True
+    nodes = nodes_of(blocked)
+    row = {(int(r), int(c)): i for i, (r, c) in enumerate(nodes.cells)}[(8, 6)]  # off cell (7, 7)
+    corner = nodes.corner_pts[row]
+    assert corner.tolist() == [8.0, 7.0]
+    exact = {tuple(nodes.prev_pts[row] - corner), tuple(nodes.next_pts[row] - corner)}
+    outline = {tuple(nodes.outline_prev_pts[row] - corner), tuple(nodes.outline_next_pts[row] - corner)}
+    # The corner's own sides are a quarter cell long; the outline's run to the next steps' corners.
+    assert max(np.hypot(*np.array(sorted(exact)).T)) < 0.8
+    assert min(np.hypot(*np.array(sorted(outline)).T)) > 0.9
+
+
 def test_degenerate_polygons_are_flagged() -> None:
     from skills.planning.polygons import _classify
 
@@ -126,5 +150,9 @@ def test_obstacle_corners_inside_unknown_space_are_flagged() -> None:
     unknown = np.zeros_like(blocked)
     unknown[0:20, 0:10] = True
     nodes = nodes_of(blocked, unknown)
-    obstacle = {(int(r), int(c)): bool(u) for (r, c), u, o in zip(nodes.cells, nodes.in_unknown, nodes.on_unknown_outline) if not o}
+    obstacle = {
+        (int(r), int(c)): bool(u)
+        for (r, c), u, o in zip(nodes.cells, nodes.in_unknown, nodes.on_unknown_outline, strict=True)
+        if not o
+    }
     assert obstacle == {(7, 7): True, (12, 7): True, (7, 12): False, (12, 12): False}

@@ -32,4 +32,9 @@ def test_failure_has_an_empty_path_and_the_code() -> None:
 
 
 def test_error_codes_are_the_four_of_the_issue() -> None:
-    assert {c.name for c in PlanErrorCode} == {"START_OCCUPIED", "GOAL_OCCUPIED", "GOAL_OUTSIDE_MAP", "NO_PATH"}
+    assert {c.name for c in PlanErrorCode} == {
+        "START_OCCUPIED",
+        "GOAL_OCCUPIED",
+        "GOAL_OUTSIDE_MAP",
+        "NO_PATH",
+    }

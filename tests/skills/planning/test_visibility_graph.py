@@ -68,6 +68,20 @@ def test_tangency_at_a_rectangle_corner() -> None:
     assert graph.tangent_at(nodes, points).tolist() == [True, True, False, True]
 
 
+def test_outline_wedges_prune_more_than_exact_ones() -> None:
+    state = np.full((20, 20), FREE, dtype=np.int8)
+    for k in range(6):
+        state[5 + k, 5 + k] = OCCUPIED  # a diagonal staircase of single cells
+    graph = new_graph()
+    graph.build(Costmap(grid_of(state), robot_radius_m=0.0))
+    node = node_at(graph, (8, 6))  # off the top-left corner (8, 7) of cell (7, 7)
+    nodes = np.full(4, node)
+    # Into the notch, along the staircase either way, and off to the right past the step.
+    points = np.array([[7.5, 6.5], [3.5, 1.5], [12.5, 11.5], [8.5, 15.5]])
+    assert graph.tangent_at(nodes, points).tolist() == [True, True, True, False]
+    assert graph.tangent_at(nodes, points, exact=True).tolist() == [True] * 4
+
+
 def test_nodes_in_and_around_unknown_space() -> None:
     state = np.full((40, 40), FREE, dtype=np.int8)
     state[10:14, 10:14] = OCCUPIED
@@ -89,13 +103,19 @@ def test_nodes_in_and_around_unknown_space() -> None:
 
 
 change = st.tuples(
-    st.integers(0, 55), st.integers(0, 55), st.integers(1, 14), st.integers(1, 14), st.sampled_from([FREE, OCCUPIED, UNKNOWN])
+    st.integers(0, 55),
+    st.integers(0, 55),
+    st.integers(1, 14),
+    st.integers(1, 14),
+    st.sampled_from([FREE, OCCUPIED, UNKNOWN]),
 )
 
 
 @settings(max_examples=25, deadline=None)
 @given(seed=st.integers(0, 2**31), changes=st.lists(change, min_size=1, max_size=4))
-def test_a_local_update_gives_the_graph_a_rebuild_gives(seed: int, changes: list[tuple[int, int, int, int, int]]) -> None:
+def test_a_local_update_gives_the_graph_a_rebuild_gives(
+    seed: int, changes: list[tuple[int, int, int, int, int]]
+) -> None:
     rng = np.random.default_rng(seed)
     state = np.full((60, 60), FREE, dtype=np.int8)
     if seed % 2:

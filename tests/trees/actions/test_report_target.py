@@ -1,0 +1,103 @@
+"""ReportTarget: report the verified node, only from beside it."""
+
+import numpy as np
+import py_trees
+import pytest
+from py_trees.common import Status
+
+from memory.images import ImageMemory
+from memory.scene_graph import ObjectStatus, SceneGraph
+from memory.types import Pose2D
+from skills.instances import InstancePool
+from skills.perception import Detection, DetectionRegion
+from skills.scoring import VLScoreBook
+from skills.verification import VerificationOutcome, VerificationResult
+from trees.actions.report_target import ReportTarget
+from trees.semantic import SemanticMemory, TargetReport
+
+OBJECT_XY = (2.0, 1.0)
+
+
+def _setup(make_ctx, pose):
+    ctx = make_ctx(pose=pose)
+    events = []
+    ctx.emit = lambda event, /, **data: events.append((event, data))
+    grid = ctx.grid
+    graph = SceneGraph()
+    det = Detection(
+        "umbrella",
+        0.8,
+        (0, 0, 4, 4),
+        16,
+        (*OBJECT_XY, 0.5),
+        1.0,
+        DetectionRegion(0.0, 0.1, 0.8),
+        "front",
+        0.0,
+    )
+    graph.integrate([det], pose)
+    graph.set_status("obj_1", ObjectStatus.VERIFIED)
+    images = ImageMemory(None)
+    images.offer("obj_1", np.zeros((8, 8, 3), dtype=np.uint8), (0, 0, 4, 4), pose, 0.8)
+    ctx.semantic = SemanticMemory(
+        None, graph, InstancePool(), VLScoreBook(grid.shape, grid.resolution, grid.origin), images
+    )
+    return ctx, events
+
+
+def _verify(ctx, node_id="obj_1"):
+    py_trees.blackboard.Blackboard.set(
+        ctx.keys.verified, VerificationResult(VerificationOutcome.VERIFIED, node_id=node_id)
+    )
+
+
+def test_reports_the_verified_node_from_within_the_radius(make_ctx) -> None:
+    ctx, events = _setup(make_ctx, Pose2D(1.0, 1.0, 0.25))
+    ctx.clock.sleep(7.5)
+    _verify(ctx)
+    leaf = ReportTarget(ctx, "umbrella", report_radius_m=1.0)  # exactly 1.0 m away: allowed
+    assert leaf.name == "ReportTarget:umbrella"
+    leaf.tick_once()
+    assert leaf.status == Status.SUCCESS
+    semantic = ctx.semantic
+    assert semantic.reports == [
+        TargetReport("umbrella", "obj_1", "umbrella", OBJECT_XY, (1.0, 1.0, 0.25), 7.5)
+    ]
+    assert semantic.reported_targets() == {"umbrella"}
+    node = semantic.graph.object("obj_1")
+    assert node.status == ObjectStatus.REPORTED
+    assert semantic.images.status("obj_1") == "reported"
+    assert events == [
+        (
+            "target_reported",
+            {
+                "target": "umbrella",
+                "node": "obj_1",
+                "label": "umbrella",
+                "object_xy": [2.0, 1.0],
+                "robot_pose": [1.0, 1.0, 0.25],
+            },
+        )
+    ]
+
+
+def test_too_far_fails_and_reports_nothing(make_ctx) -> None:
+    ctx, events = _setup(make_ctx, Pose2D(0.5, 1.0, 0.0))  # 1.5 m from the object
+    _verify(ctx)
+    leaf = ReportTarget(ctx, "umbrella")  # 1.3 m by default
+    leaf.tick_once()
+    assert leaf.status == Status.FAILURE
+    assert leaf.feedback_message == "1.5 m from umbrella: too far to report"
+    assert ctx.semantic.reports == [] and events == []
+    assert ctx.semantic.graph.object("obj_1").status == ObjectStatus.VERIFIED
+
+
+@pytest.mark.parametrize("verified", [None, VerificationResult(VerificationOutcome.NONE_MATCHED)])
+def test_nothing_verified_fails(make_ctx, verified) -> None:
+    ctx, events = _setup(make_ctx, Pose2D(1.5, 1.0, 0.0))
+    if verified is not None:
+        py_trees.blackboard.Blackboard.set(ctx.keys.verified, verified)
+    leaf = ReportTarget(ctx, "umbrella")
+    leaf.tick_once()
+    assert leaf.status == Status.FAILURE and leaf.feedback_message == "nothing verified to report"
+    assert ctx.semantic.reports == [] and events == []
