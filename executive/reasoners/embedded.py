@@ -30,12 +30,12 @@ import numpy as np
 import numpy.typing as npt
 
 from executive.plan import GoToTask, MemorySummary, Plan, SubtaskEvent, Target, normalise_name
-from executive.reasoners.embeddings import Embedder, Vectors, cosine, shared_embedder
 from executive.reasoners.instruction import InstructionParser, ItemRequest, ParsedInstruction
 from executive.reasoners.knowledge import Context, ContextObject, KnowledgeBase, default_knowledge
 from executive.reasoners.protocol import Candidate, ReasonerError, Verification
 from executive.reasoners.symbolic import advance, next_subtasks
 from executive.reasoners.text import key_of, tokenize
+from skills.embeddings import Embedder, Vectors, cosine, shared_embedder
 
 _LOG = logging.getLogger(__name__)
 
@@ -115,12 +115,13 @@ class EmbeddedReasoner:
     """Offline NeSy reasoner over the packaged knowledge base and MiniLM embeddings.
 
     Args:
-        embedder: the sentence embedder (default: the process-wide MiniLM).
+        embedder: the sentence embedder (default: ``skills.embeddings.shared_embedder()``, the
+            process-wide MiniLM that the simulated detector shares).
         knowledge: the knowledge base (default: the packaged one).
         params: thresholds.
 
     Raises:
-        EmbeddingUnavailableError: when no embedder is given and MiniLM cannot be loaded.
+        EmbeddingUnavailable: when no embedder is given and MiniLM cannot be loaded.
     """
 
     def __init__(
@@ -129,7 +130,7 @@ class EmbeddedReasoner:
         knowledge: KnowledgeBase | None = None,
         params: EmbeddedReasonerParams | None = None,
     ) -> None:
-        self.embedder = embedder or shared_embedder()
+        self.embedder = embedder if embedder is not None else shared_embedder()
         self.knowledge = knowledge or default_knowledge()
         self.params = params or EmbeddedReasonerParams()
         self.parser = InstructionParser(self.knowledge.vocabulary, self.knowledge.room_names())
@@ -139,15 +140,15 @@ class EmbeddedReasoner:
         for index, context in enumerate(self.knowledge.contexts):
             phrases.extend(context.phrases)
             self._context_rows.extend([index] * len(context.phrases))
-        self._phrase_bank = self.embedder.encode_bank(phrases)
+        self._phrase_bank = self.embedder.embed_bank(phrases)
         surfaces: list[str] = []
         self._surface_rows: list[int] = []
         for index, name in enumerate(vocabulary.names):
             for surface in vocabulary.surfaces(name):
                 surfaces.append(surface)
                 self._surface_rows.append(index)
-        self._surface_bank = self.embedder.encode_bank(surfaces)
-        self._room_bank = self.embedder.encode_bank([room.description for room in self.knowledge.rooms])
+        self._surface_bank = self.embedder.embed_bank(surfaces)
+        self._room_bank = self.embedder.embed_bank([room.description for room in self.knowledge.rooms])
         self._context_index = np.asarray(self._context_rows)
         self._surface_index = np.asarray(self._surface_rows)
         self._name_index = {name: index for index, name in enumerate(vocabulary.names)}
@@ -212,7 +213,7 @@ class EmbeddedReasoner:
         labels = [label for label in object_labels if label.strip()]
         if not labels:
             return "unknown"
-        vectors = self.embedder.encode([f"a room with {', '.join(labels)}", *labels])
+        vectors = self.embedder.embed([f"a room with {', '.join(labels)}", *labels])
         similarity = cosine(vectors, self._room_bank)
         # The whole-room sentence and the per-object average vote equally.
         score = 0.5 * similarity[0] + 0.5 * similarity[1:].mean(axis=0)
@@ -229,7 +230,7 @@ class EmbeddedReasoner:
         purpose = purpose or (parsed.purposes[0] if parsed.purposes else "")
         # A template turns the purpose into an object description MiniLM can compare with names.
         purpose_texts = [f"an object used {purpose}"] if purpose else []
-        vectors = self.embedder.encode(clauses + unknown + purpose_texts)
+        vectors = self.embedder.embed(clauses + unknown + purpose_texts)
         clause_vectors = vectors[: len(clauses)]
         head_vectors = vectors[len(clauses) : len(clauses) + len(unknown)]
         purpose_vectors = vectors[len(clauses) + len(unknown) :]
@@ -493,7 +494,7 @@ class EmbeddedReasoner:
     def _match_score(self, target: Target, candidate: Candidate) -> float:
         text = candidate.caption or candidate.label
         look_alikes = list(target.avoid)
-        vectors = self.embedder.encode(
+        vectors = self.embedder.embed(
             [text, candidate.label, target.description, *target.prompts, *look_alikes]
         )
         caption, label, description = vectors[0], vectors[1], vectors[2]
