@@ -12,8 +12,10 @@ import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
+from executive.api import add_mission_command
 from executive.episodes import run_episode
 from executive.methods import METHODS
+from executive.replay import add_replay_command
 from executive.ros.cli import add_ros_commands
 from executive.runner import VIZ_MODES, SimRunConfig, SimRunOutput, run_in_simulation
 from sim.bench import add_bench_command
@@ -129,6 +131,8 @@ def build_parser() -> argparse.ArgumentParser:
     _add_tree(sub)
     COMMANDS["bench"] = add_bench_command(sub, run_episode=run_episode)
     COMMANDS.update(add_ros_commands(sub))
+    COMMANDS["mission"] = add_mission_command(sub)
+    COMMANDS["replay"] = add_replay_command(sub)
     return parser
 
 

@@ -349,7 +349,9 @@ class PlanController:
             budget = budget_for(target, budgets)
             if budget is not None and elapsed >= budget - _TIME_EPS_S:
                 self.given_up[target.name] = round(elapsed, 3)
-                self.ctx.emit("target_given_up", target=target.name, budget_s=budget, t=round(elapsed, 3))
+                self.ctx.emit(
+                    "target_given_up", target=target.name, budget_s=budget, after_s=round(elapsed, 3)
+                )
 
     def _serves_only_given_up(self, subtask: Subtask) -> bool:
         gone = {normalise_name(name) for name in self.given_up}

@@ -19,6 +19,7 @@ import json
 import logging
 import os
 import time
+from collections.abc import Callable, Mapping
 from concurrent.futures import Executor, ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -28,9 +29,12 @@ import py_trees
 
 from executive.controller import ControllerParams, PlanController
 from executive.episode import EpisodeRecord, max_time_usage_ratio
+from executive.keep_out import KeepOutPlanner, KeepOutZone
 from executive.methods import METHODS, MethodSpec, get_method
 from executive.mission import MissionExecutive, MissionLimits, MissionOutcome, MissionResult, TickObserver
 from executive.planner import TaskPlanner
+from executive.reasoners.backends import KINDS as REASONER_KINDS
+from executive.reasoners.protocol import Reasoner
 from executive.recording import RerunRecorder, save_map_png
 from executive.run_folder import RunFolder, default_run_dir
 from executive.terminal_view import TerminalView
@@ -49,7 +53,7 @@ from skills.planning import PlannerParams, VisibilityGraphPlanner
 from skills.scoring import VLScoreBook
 from skills.value_map import ValueMap
 from trees.actions.select_frontier_goal import FrontierPolicy
-from trees.context import MissionContext
+from trees.context import MissionContext, PathPlanner
 from trees.keys import BlackboardKeys
 from trees.policies import ClosestFrontierPolicy, NeSyPolicy, ValueMapPolicy
 from trees.semantic import SemanticMemory
@@ -60,6 +64,8 @@ log = logging.getLogger(__name__)
 
 EXPLORATION_METHODS = ("frontier",)
 VIZ_MODES = ("terminal", "rerun", "none")
+PLANNING_MARGIN_M = 0.0
+"""Clearance the planner keeps beyond the robot radius, metres."""
 
 
 @dataclass(frozen=True)
@@ -83,6 +89,13 @@ class SimRunConfig:
         cameras: render the profile's cameras (exploration needs only the LiDAR).
         reasoner_latency_s: simulated latency of every reasoner answer, seconds (determinism).
         suite, episode, trial: identifiers copied into the episode record.
+        reasoner: the task planner's backend (``executive.reasoners.backends`` kinds); methods
+            with literal targets ignore it.
+        reasoner_options: the backend's options for ``make_reasoner`` (no secrets: they are
+            written to ``run.json``; API keys come from the environment).
+        target_budgets_s: per-target time budgets ``(target name or prompt, seconds)``; see
+            ``executive.controller``.
+        keep_out: zones the path planner never enters (``executive.keep_out``).
     """
 
     scene: str
@@ -104,10 +117,18 @@ class SimRunConfig:
     episode: str = ""
     trial: int = 0
     extra: dict[str, str] = field(default_factory=dict)
+    reasoner: str = "embedded"
+    reasoner_options: dict[str, Any] = field(default_factory=dict)
+    target_budgets_s: tuple[tuple[str, float], ...] = ()
+    keep_out: tuple[KeepOutZone, ...] = ()
 
     def __post_init__(self) -> None:
         if self.viz not in VIZ_MODES:
             raise ValueError(f"viz must be one of {', '.join(VIZ_MODES)}, got {self.viz!r}")
+        if self.reasoner not in REASONER_KINDS:
+            raise ValueError(f"reasoner must be one of {', '.join(REASONER_KINDS)}, got {self.reasoner!r}")
+        if self.target_budgets_s and not self.instruction:
+            raise ValueError("target budgets apply to an instruction's targets; give an instruction too")
         known = METHODS if self.instruction else EXPLORATION_METHODS
         if self.method not in known:
             kind = "instruction missions" if self.instruction else "exploration missions (no instruction)"
@@ -116,6 +137,26 @@ class SimRunConfig:
             )
         if self.targets and not self.instruction:
             raise ValueError("targets are scored against an instruction; give --instruction too")
+
+
+EventListener = Callable[[float, str, Mapping[str, Any]], None]
+"""Called with ``(mission time s, event name, event data)`` for every event of a run."""
+
+
+@dataclass(frozen=True)
+class RunHooks:
+    """What a caller attaches to one run besides its configuration (never written to ``run.json``).
+
+    Attributes:
+        reasoner: answers every task-planner call, fallbacks included (``vlnav replay`` passes the
+            recorded answers); ``None`` builds ``config.reasoner``.
+        listeners: called on the mission thread with every event, after it is written.
+        on_executive: called with the executive before the first tick (so a caller can cancel it).
+    """
+
+    reasoner: Reasoner | None = None
+    listeners: tuple[EventListener, ...] = ()
+    on_executive: Callable[[MissionExecutive], None] | None = None
 
 
 @dataclass
@@ -145,9 +186,10 @@ def episode_spec(config: SimRunConfig, scene: Scene) -> EpisodeSpec:
     )
 
 
-def run_in_simulation(config: SimRunConfig) -> SimRunOutput:
+def run_in_simulation(config: SimRunConfig, hooks: RunHooks | None = None) -> SimRunOutput:
     """Run the mission of ``config`` in the simulator and write its run folder."""
     os.environ.setdefault("OMP_NUM_THREADS", "1")
+    hooks = hooks or RunHooks()
     scene = load_scene(config.scene)
     spec = episode_spec(config, scene)
     if config.start is not None:
@@ -161,7 +203,13 @@ def run_in_simulation(config: SimRunConfig) -> SimRunOutput:
     ):
         radius = sim.profile.radius_m
         grid = OccupancyGrid.from_bounds(scene.bounds, config.resolution_m, margin_m=2.0)
-        planner = VisibilityGraphPlanner(PlannerParams(robot_radius_m=radius, goal_snap_radius_m=1.0))
+        # Plan with a margin over the footprint: pure pursuit cuts corners, and a path that grazes
+        # the inflated obstacles scrapes walls and door jambs.
+        planner: PathPlanner = VisibilityGraphPlanner(
+            PlannerParams(robot_radius_m=radius + PLANNING_MARGIN_M, goal_snap_radius_m=1.0)
+        )
+        if config.keep_out:
+            planner = KeepOutPlanner(planner, config.keep_out)
         observers: list[TickObserver] = []
         view: TerminalView | None = None
         if config.viz == "terminal":
@@ -177,6 +225,11 @@ def run_in_simulation(config: SimRunConfig) -> SimRunOutput:
             folder.event(sim.clock.now(), event, **data)
             if view is not None:
                 view.note(sim.clock.now(), event, **data)
+            for listener in hooks.listeners:
+                try:
+                    listener(sim.clock.now(), event, data)
+                except Exception:  # a broken listener (a report sink) must not fail the mission
+                    log.exception("event listener failed on %s", event)
 
         ctx = MissionContext(
             robot=sim.robot,
@@ -194,14 +247,22 @@ def run_in_simulation(config: SimRunConfig) -> SimRunOutput:
         if config.instruction:
             method = get_method(config.method)
             ctx.semantic = _semantic_memory(scene, grid, config, folder, method)
-            task_planner = _task_planner(method)
+            task_planner = _task_planner(method, config, hooks.reasoner)
             root, controller = build_plan_mission(
-                ctx, config.instruction, method, task_planner, worker, config.reasoner_latency_s
+                ctx,
+                config.instruction,
+                method,
+                task_planner,
+                worker,
+                config.reasoner_latency_s,
+                target_budgets_s=config.target_budgets_s,
             )
             executive.setup(ctx, root, observers, controller, provided_keys=(ctx.keys.prompts,))
         else:
             executive.setup(ctx, build_exploration(ctx, ClosestFrontierPolicy()), observers)
         _write_run_config(folder, config)
+        if hooks.on_executive is not None:
+            hooks.on_executive(executive)
         result = executive.run()
         coverage = exploration_coverage(scene, grid, radius)
         judgement = None
@@ -226,11 +287,13 @@ def build_plan_mission(
     planner: TaskPlanner,
     worker: Executor,
     reasoner_latency_s: float | None,
+    target_budgets_s: tuple[tuple[str, float], ...] = (),
 ) -> tuple[py_trees.behaviour.Behaviour, PlanController]:
     """The mission root and its plan controller for ``instruction`` (``ctx.semantic`` must be set).
 
     Shared by the simulator runner and the ROS 2 node: the robot exploring while the first plan
-    is computed, then the plan's subtasks swapped in by the controller.
+    is computed, then the plan's subtasks swapped in by the controller. ``target_budgets_s``:
+    see ``ControllerParams``.
     """
     policy = _policy(method, ctx)
     root, slot = build_mission_root(ctx, build_search(ctx, policy, [], name="ExploreWhilePlanning"))
@@ -242,7 +305,7 @@ def build_plan_mission(
         slot,
         policy,
         worker,
-        ControllerParams(sim_latency_s=reasoner_latency_s),
+        ControllerParams(sim_latency_s=reasoner_latency_s, target_budgets_s=target_budgets_s),
     )
     return root, controller
 
@@ -268,13 +331,19 @@ def _semantic_memory(
     )
 
 
-def _task_planner(method: MethodSpec) -> TaskPlanner:
-    """The planner over the method's reasoner (the embedded one, or the literal nouns)."""
+def _task_planner(method: MethodSpec, config: SimRunConfig, reasoner: Reasoner | None) -> TaskPlanner:
+    """The planner over the given reasoner, else the method's (the literal nouns, or the backend)."""
+    if reasoner is not None:
+        return TaskPlanner(reasoner, fallback=reasoner)
     if method.literal_targets:
         from executive.reasoners.literal import LiteralReasoner
 
         literal = LiteralReasoner()
         return TaskPlanner(literal, fallback=literal)
+    if config.reasoner != "embedded":
+        from executive.reasoners.backends import make_reasoner
+
+        return TaskPlanner(make_reasoner(config.reasoner, **config.reasoner_options))
     from executive.reasoners.embedded import EmbeddedReasoner
 
     return TaskPlanner(EmbeddedReasoner())
@@ -331,6 +400,9 @@ def _apply_judgement(
             "scene_graph_nodes": len(semantic.graph.objects()),
         }
     )
+    if controller is not None and controller.params.target_budgets_s:
+        record.extra["given_up"] = dict(controller.given_up)
+        record.extra["unmatched_budgets"] = list(controller.unmatched_budgets)
 
 
 def _episode_record(

@@ -46,6 +46,8 @@ class SimRobot:
     MAX_SUBSTEP_M = 0.05
     # Longest rotation integrated as one arc, radians.
     MAX_SUBSTEP_RAD = 0.1
+    SLIDE_ANGLES_RAD = (0.35, -0.35, 0.7, -0.7)
+    """Deflections tried for a blocked sub-step, radians (about 20 and 40 degrees each way)."""
 
     def __init__(
         self, world: SimWorld, profile: RobotProfile, start: Pose2D, follower: FollowerParams | None = None
@@ -67,7 +69,7 @@ class SimRobot:
         self.last_command: VelocityCommand | None = None
         self._pose = start
         self.set_pose(start)
-        if world.disc_collides(start.x, start.y, profile.radius_m):
+        if world.disc_collides(start.x, start.y, profile.radius_m, profile.body_height_m):
             log.warning("robot starts overlapping an obstacle at (%.2f, %.2f)", start.x, start.y)
 
     # ----------------------------------------------------------------- state
@@ -139,24 +141,40 @@ class SimRobot:
         )
         h = dt / n
         x, y, yaw = self._pose.x, self._pose.y, self._pose.yaw
-        radius = self.profile.radius_m
-        clearance = self.world.clearance(x, y)
+        clearance = self.world.clearance(x, y, self.profile.body_height_m)
         blocked = False
         for _ in range(n):
             if v > 0.0 and not blocked:
                 mid = yaw + 0.5 * omega * h  # midpoint heading: second-order accurate arcs
                 nx, ny = x + v * h * math.cos(mid), y + v * h * math.sin(mid)
-                new_clearance = self.world.clearance(nx, ny)
-                # A robot that starts overlapping may still move out of the overlap.
-                if new_clearance >= radius or new_clearance > clearance:
+                step = self._free_step(x, y, mid, v * h, clearance)
+                if step is None:
+                    blocked = True
+                else:
+                    nx, ny, new_clearance = step
                     self.odometer_m += math.hypot(nx - x, ny - y)
                     x, y, clearance = nx, ny, new_clearance
-                else:
-                    blocked = True
             yaw = _wrap(yaw + omega * h)
         self._pose = Pose2D(x, y, yaw)
         self.world.place_body(self.body, x, y, self.profile.body_height_m / 2.0, yaw)
         return blocked
+
+    def _free_step(
+        self, x: float, y: float, heading: float, length: float, clearance: float
+    ) -> tuple[float, float, float] | None:
+        """The sub-step of ``length`` metres along ``heading`` — or, when that one touches an
+        obstacle, along a heading deflected by up to ``SLIDE_ANGLES_RAD`` (the robot slides along a
+        door jamb instead of pressing into it, as a local planner would) — or ``None`` if all are
+        blocked. Returns ``(x, y, clearance)`` of the accepted step."""
+        radius = self.profile.radius_m
+        for deflection in (0.0, *self.SLIDE_ANGLES_RAD):
+            nx = x + length * math.cos(heading + deflection)
+            ny = y + length * math.sin(heading + deflection)
+            new_clearance = self.world.clearance(nx, ny, self.profile.body_height_m)
+            # A robot that starts overlapping may still move out of the overlap.
+            if new_clearance >= radius or new_clearance > clearance:
+                return nx, ny, new_clearance
+        return None
 
     def _scan(self, pose: Pose2D) -> LaserScan:
         # The executive observes every tick; a robot standing still sees the same static world.

@@ -167,15 +167,24 @@ class SimWorld:
         result: npt.NDArray[np.int32] = lut[safe]
         return result
 
-    def clearance(self, x: float, y: float) -> float:
-        """Distance from map point ``(x, y)`` to the nearest footprint, metres (negative inside one)."""
+    def clearance(self, x: float, y: float, body_top_m: float = math.inf) -> float:
+        """Distance from map point ``(x, y)`` to the nearest footprint, metres (negative inside one).
+
+        Args:
+            x, y: the point, metres, map frame.
+            body_top_m: only bodies that start below this height count (a robot of that height
+                passes under a coat on a hook or a table top it cannot hit), metres.
+        """
         if len(self.footprints) == 0:
             return math.inf
-        return float(self.footprints.signed_distance(x, y).min())
+        distances = self.footprints.signed_distance(x, y)
+        if math.isfinite(body_top_m):
+            distances = distances[self.footprints.z_min < body_top_m]
+        return float(distances.min()) if len(distances) else math.inf
 
-    def disc_collides(self, x: float, y: float, radius: float) -> bool:
-        """Whether a disc of ``radius`` metres centred at ``(x, y)`` overlaps any footprint."""
-        return self.clearance(x, y) < radius
+    def disc_collides(self, x: float, y: float, radius: float, body_top_m: float = math.inf) -> bool:
+        """Whether a disc of ``radius`` metres at ``(x, y)`` overlaps a footprint below ``body_top_m``."""
+        return self.clearance(x, y, body_top_m) < radius
 
     # ----------------------------------------------------------------- bodies
     def add_cylinder(self, radius: float, height: float, color: RGB, group: int) -> int:

@@ -3,9 +3,11 @@
 Modules: :mod:`~executive.ros.conversions` (messages <-> ``memory.types`` and numpy, pure),
 :mod:`~executive.ros.qos` (every topic's QoS), :mod:`~executive.ros.params` (the node's YAML
 parameters), :mod:`~executive.ros.clock` (``RosClock``), :mod:`~executive.ros.robot`
-(``RosRobot``), :mod:`~executive.ros.node` (``VlnavNode``), :mod:`~executive.ros.bridge`
-(``SimBridge``) and :mod:`~executive.ros.cli` (the two subcommands). ``docs/ros.md`` has the topic
-table.
+(``RosRobot``), :mod:`~executive.ros.node` (``VlnavNode``), :mod:`~executive.ros.vlnav_mission`
+(the VL-Nav mission factory: semantic memory, detector, reasoner), :mod:`~executive.ros.detections`
+(the ``/vlnav/detections`` schema), :mod:`~executive.ros.sim_topics` (what the bridge and the node
+agree on for simulated perception), :mod:`~executive.ros.bridge` (``SimBridge``) and
+:mod:`~executive.ros.cli` (the two subcommands). ``docs/ros.md`` has the topic table.
 
 The environment. rclpy comes from the PyPI wheels (``ros-jazzy-rclpy[fastrtps]`` and the message
 packages). Their C libraries live in ``site-packages/ros_*.libs`` and ``<venv>/lib``; the

@@ -7,6 +7,12 @@ cameras, ``/camera/<name>/color/image_raw``, ``/camera/<name>/depth/image_raw`` 
 metres) and ``/camera/<name>/color/camera_info``. It drives the simulated robot toward the latest
 ``/way_point`` (PointStamped) or ``/goal_pose`` (PoseStamped), whichever came last.
 
+Simulation-only topics (``executive.ros.sim_topics``), unless ``ground_truth_perception`` is off:
+``/camera/<name>/segmentation`` (``32SC1``, the scene-object index each pixel shows, ``-1`` none)
+beside each camera, and the latched ``/sim/scene_objects`` (``std_msgs/String`` JSON, the object
+table those indices refer to). The node's in-process simulated detector reads both; a real robot
+has neither, and with them off an external detector node does the perception.
+
 Like the local planner under FAR (or Nav2's controller), the bridge plans its own collision-free
 path to each new target, here on the scene's ground-truth obstacles with the project's
 visibility-graph planner, and hands it to the simulated robot's ``follow_path``; a target it
@@ -31,14 +37,16 @@ import rclpy
 from geometry_msgs.msg import PointStamped, PoseStamped
 from nav_msgs.msg import Odometry
 from rclpy.context import Context
-from rclpy.executors import SingleThreadedExecutor
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.publisher import Publisher
 from rosgraph_msgs.msg import Clock  # type: ignore[import-untyped]
 from sensor_msgs.msg import CameraInfo, Image
 from sensor_msgs.msg import LaserScan as LaserScanMsg
+from std_msgs.msg import String
 
 from executive.ros import conversions as conv
 from executive.ros import ensure_ros_environment, qos
+from executive.ros.sim_topics import SCENE_OBJECTS_TOPIC, camera_topics, scene_objects_to_json
 from memory.occupancy import FREE, OCCUPIED, OccupancyGrid
 from memory.types import CameraFrame
 from sim.geometry import rasterize_obstacles
@@ -76,6 +84,8 @@ class BridgeParams:
         planning_margin_m: clearance kept beyond the robot's radius when planning, metres (a path
             tangent to an obstacle would leave the robot scraping it).
         duration_s: stop after this much simulated time, seconds (``None``: run until stopped).
+        ground_truth_perception: publish the segmentation images and the object table for the
+            node's simulated detector (simulation-only topics).
     """
 
     scene: str
@@ -94,6 +104,7 @@ class BridgeParams:
     plan_on_ground_truth: bool = True
     planning_margin_m: float = 0.1
     duration_s: float | None = None
+    ground_truth_perception: bool = True
 
     def __post_init__(self) -> None:
         for name in ("real_time_factor", "step_s", "scan_hz"):
@@ -153,15 +164,23 @@ class SimBridge:
         self._odom_pub = node.create_publisher(Odometry, params.odometry_topic, qos.bridge_sensor_qos())
         self._scan_pub = node.create_publisher(LaserScanMsg, params.scan_topic, qos.bridge_sensor_qos())
         self._camera_pubs: dict[str, tuple[Publisher, Publisher, Publisher]] = {}
+        self._segmentation_pubs: dict[str, Publisher] = {}
         for cam in self.sim.robot.cameras:
             name = cam.spec.name
+            topics = camera_topics(name)
             self._camera_pubs[name] = (
-                node.create_publisher(Image, f"/camera/{name}/color/image_raw", qos.bridge_sensor_qos()),
-                node.create_publisher(Image, f"/camera/{name}/depth/image_raw", qos.bridge_sensor_qos()),
-                node.create_publisher(
-                    CameraInfo, f"/camera/{name}/color/camera_info", qos.bridge_sensor_qos()
-                ),
+                node.create_publisher(Image, topics["color"], qos.bridge_sensor_qos()),
+                node.create_publisher(Image, topics["depth"], qos.bridge_sensor_qos()),
+                node.create_publisher(CameraInfo, topics["info"], qos.bridge_sensor_qos()),
             )
+            if params.ground_truth_perception:
+                self._segmentation_pubs[name] = node.create_publisher(
+                    Image, topics["segmentation"], qos.bridge_sensor_qos()
+                )
+        if params.ground_truth_perception:
+            self._objects_pub = node.create_publisher(String, SCENE_OBJECTS_TOPIC, qos.latched_state_qos())
+            scene = self.sim.scene
+            self._objects_pub.publish(String(data=scene_objects_to_json(scene.name, scene.objects)))
         node.create_subscription(PointStamped, params.way_point_topic, self._on_way_point, qos.command_qos())
         node.create_subscription(PoseStamped, params.goal_pose_topic, self._on_goal_pose, qos.command_qos())
         self._executor = SingleThreadedExecutor(context=context)
@@ -236,9 +255,12 @@ class SimBridge:
     def _publish_camera(self, frame: CameraFrame, t: float) -> None:
         color_pub, depth_pub, info_pub = self._camera_pubs[frame.name]
         optical = f"{frame.name}_optical_frame"
+        segmentation_pub = self._segmentation_pubs.get(frame.name)
+        if segmentation_pub is not None:
+            segmentation_pub.publish(conv.segmentation_to_msg(frame.segmentation, t, optical))
+        info_pub.publish(conv.camera_info_to_msg(frame.intrinsics, t, optical))
         color_pub.publish(conv.rgb_to_msg(frame.rgb, t, optical))
         depth_pub.publish(conv.depth_to_msg(frame.depth, t, optical))
-        info_pub.publish(conv.camera_info_to_msg(frame.intrinsics, t, optical))
 
     def step(self) -> None:
         """Serve the latest command, advance the simulation one step and publish."""
@@ -264,7 +286,10 @@ class SimBridge:
                 deadline = now
             while True:
                 remaining = deadline - time.monotonic()
-                self._executor.spin_once(timeout_sec=max(remaining, 0.0))
+                try:
+                    self._executor.spin_once(timeout_sec=max(remaining, 0.0))
+                except ExternalShutdownException:  # Ctrl-C / SIGTERM shut the context down
+                    return
                 if remaining <= 0.0:
                     break
 

@@ -39,6 +39,18 @@ def add_ros_commands(subparsers: argparse._SubParsersAction) -> dict[str, Handle
     ros.add_argument(
         "--exit-after-mission", action="store_true", help="exit once that mission ends (0 on success)"
     )
+    ros.add_argument(
+        "--reasoner",
+        default=None,
+        choices=["embedded", "openai", "llamacpp"],
+        help="the task planner's reasoner (overrides reasoner.kind of the parameter file)",
+    )
+    ros.add_argument(
+        "--mission",
+        default=None,
+        choices=["vlnav", "exploration"],
+        help="what an instruction starts (overrides mission.kind of the parameter file)",
+    )
 
     sim = subparsers.add_parser("sim-ros", help="run the simulator and bridge it to ROS 2 topics")
     sim.add_argument("--scene", required=True, help="built-in scene name or scene file path")
@@ -47,6 +59,12 @@ def add_ros_commands(subparsers: argparse._SubParsersAction) -> dict[str, Handle
     sim.add_argument("--cameras", action="store_true", help="render and publish the robot's cameras")
     sim.add_argument("--real-time-factor", type=float, default=1.0, help="simulated seconds per wall second")
     sim.add_argument("--duration", type=float, default=None, help="stop after this many simulated seconds")
+    sim.add_argument(
+        "--no-ground-truth-perception",
+        action="store_true",
+        help="publish neither the segmentation images nor the scene's object table (simulation-only "
+        "topics of the node's simulated detector): an external detector node does the perception",
+    )
     return dict(COMMANDS)
 
 
@@ -63,6 +81,7 @@ def cmd_ros(args: argparse.Namespace) -> int:
     """``vlnav ros``: load the parameters, start the node, serve until shut down."""
     import dataclasses
 
+    from executive.reasoners.protocol import ReasonerError
     from executive.ros import RosUnavailableError
     from executive.ros.params import NodeParams, ParamsError, load_params
 
@@ -70,6 +89,14 @@ def cmd_ros(args: argparse.Namespace) -> int:
         params = load_params(args.params) if args.params is not None else NodeParams()
         if args.use_sim_time:
             params = dataclasses.replace(params, use_sim_time=True)
+        if args.reasoner is not None:
+            params = dataclasses.replace(
+                params, reasoner=dataclasses.replace(params.reasoner, kind=args.reasoner)
+            )
+        if args.mission is not None:
+            params = dataclasses.replace(
+                params, mission=dataclasses.replace(params.mission, kind=args.mission)
+            )
         _init_rclpy()
     except (ParamsError, RosUnavailableError) as exc:
         print(f"vlnav ros: {exc}", file=sys.stderr)
@@ -78,7 +105,12 @@ def cmd_ros(args: argparse.Namespace) -> int:
 
     from executive.ros.node import VlnavNode
 
-    node = VlnavNode(params)
+    try:
+        node = VlnavNode(params)
+    except ReasonerError as exc:  # a reasoner that cannot be built: an operator error
+        print(f"vlnav ros: reasoner: {exc}", file=sys.stderr)
+        rclpy.try_shutdown()
+        return 2
     try:
         node.start()
         if args.instruction is not None:
@@ -110,6 +142,7 @@ def cmd_sim_ros(args: argparse.Namespace) -> int:
             cameras=args.cameras,
             real_time_factor=args.real_time_factor,
             duration_s=args.duration,
+            ground_truth_perception=not args.no_ground_truth_perception,
         )
         load_scene(params.scene)  # operator errors before any DDS traffic
         get_profile(params.robot)

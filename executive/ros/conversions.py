@@ -5,7 +5,8 @@ yaw is CCW from +x in radians; the robot frame has x forward, y left. ``nav_msgs
 data is row-major from the origin cell with rows along +y, which is exactly ``memory.occupancy``'s
 ``(row, col)`` layout, so no flip is needed. Laser ranges outside ``[range_min, range_max]`` or
 ``inf`` mean no return; NaN is no measurement. Depth images are ``32FC1`` metres (``inf`` = nothing
-within range) or ``16UC1`` millimetres (0 = no measurement).
+within range) or ``16UC1`` millimetres (0 = no measurement). Segmentation images (simulation only)
+are ``32SC1`` scene-object indices, ``-1`` where no object is seen.
 
 Every malformed message raises :class:`ConversionError` naming the field.
 """
@@ -393,6 +394,36 @@ def depth_to_msg(depth: npt.NDArray[np.float32], t: float, frame_id: str) -> Ima
         step=4 * w,
         data=img.view(np.uint8).reshape(-1),
     )
+
+
+def segmentation_to_msg(segmentation: npt.NDArray[np.int32], t: float, frame_id: str) -> Image:
+    """``(H, W)`` int32 object indices (``-1``: none) -> ``sensor_msgs/Image`` ``32SC1`` (simulation only)."""
+    img = np.ascontiguousarray(segmentation, dtype="<i4")
+    if img.ndim != 2:
+        raise ConversionError(f"segmentation: expected (H, W) int32, got {img.shape}")
+    h, w = img.shape
+    return Image(
+        header=header(t, frame_id),
+        height=h,
+        width=w,
+        encoding="32SC1",
+        is_bigendian=0,
+        step=4 * w,
+        data=img.view(np.uint8).reshape(-1),
+    )
+
+
+def segmentation_from_msg(msg: Image) -> npt.NDArray[np.int32]:
+    """``sensor_msgs/Image`` (``32SC1``) -> ``(H, W)`` int32 object indices.
+
+    Raises:
+        ConversionError: for another encoding or a short buffer.
+    """
+    if msg.encoding.upper() != "32SC1":
+        raise ConversionError(f"encoding: {msg.encoding!r} is not a segmentation encoding (32SC1)")
+    order = ">" if msg.is_bigendian else "<"
+    h, w = int(msg.height), int(msg.width)
+    return _pixels(msg, 4).copy().view(order + "i4").reshape(h, w).astype(np.int32)
 
 
 _RGB_LAYOUTS = {

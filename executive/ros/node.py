@@ -3,18 +3,27 @@
 Topics (``docs/ros.md`` has the full table with QoS):
 
 - in: ``/vlnav/instruction`` (std_msgs/String) starts a mission in a worker thread; the robot's
-  odometry and scan source (:mod:`executive.ros.robot`); ``/clock`` under ``use_sim_time``.
+  odometry, scan source and cameras (:mod:`executive.ros.robot`); ``/clock`` under
+  ``use_sim_time``; for VL-Nav missions ``/vlnav/detections`` or the simulator's object table
+  (:mod:`executive.ros.vlnav_mission`).
 - service: ``/vlnav/cancel`` (std_srvs/Trigger) cancels the running mission: the executive stops
   at its next tick, every running leaf is terminated and the robot gets a hold command.
 - out: ``/vlnav/status`` (String JSON: state, mission, instruction, subtask, active leaf, targets
   found, outcome), ``/vlnav/tree`` (String, ``trees.display.tree_text`` with statuses),
   ``/vlnav/occupancy`` (nav_msgs/OccupancyGrid), ``/vlnav/frontiers`` and ``/vlnav/candidates``
-  (visualization_msgs/MarkerArray), ``/vlnav/report`` (String JSON, once per mission), and the
-  robot's ``/way_point`` or ``/goal_pose`` and ``/vlnav/path``.
+  (visualization_msgs/MarkerArray), ``/vlnav/report`` (String JSON, per reported target and per
+  mission), ``/vlnav/prompts`` (VL-Nav missions), and the robot's ``/way_point`` or
+  ``/goal_pose`` and ``/vlnav/path``.
 
-Which mission runs is a :data:`MissionFactory`: for now :func:`exploration_mission` (the tree the
-simulated runner builds) for every instruction; the full VL-Nav tree plugs in the same way. The
-instruction text is recorded in the status, the report and the log.
+Which mission runs is a :data:`MissionFactory`, chosen by ``mission.kind``: ``vlnav`` (default)
+is :class:`executive.ros.vlnav_mission.VlnavMissionFactory`, the task planner's plan for the
+instruction executed as swapped subtask subtrees (semantic memory, detector and reasoner from the
+parameters); ``exploration`` is :func:`exploration_mission`, the closest-frontier exploration of
+the simulated runner whatever the instruction says. The instruction text is recorded in the
+status, the report and the log.
+
+``/vlnav/report`` carries one ``{"type": "target", ...}`` message per reported target as it is
+reported, and one ``{"type": "mission", ...}`` message when the mission ends.
 
 One mission runs at a time; an instruction that arrives while one runs is rejected (the status
 says so): cancel first. The node's executor spins in its own thread, the mission in another,
@@ -30,7 +39,7 @@ import math
 import os
 import threading
 from collections import Counter
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -45,7 +54,14 @@ from std_msgs.msg import String
 from std_srvs.srv import Trigger
 from visualization_msgs.msg import MarkerArray
 
-from executive.mission import MissionExecutive, MissionLimits, MissionOutcome, MissionResult
+from executive.mission import (
+    MissionController,
+    MissionExecutive,
+    MissionLimits,
+    MissionOutcome,
+    MissionResult,
+    TickObserver,
+)
 from executive.ros import conversions as conv
 from executive.ros import ensure_ros_environment, qos
 from executive.ros.clock import RosClock
@@ -83,12 +99,25 @@ class MissionTree:
         targets_found: the targets reported so far (labels or object ids).
         candidates: goal candidates to draw, ``(x, y, label)`` in metres, map frame; ``None``
             draws the selected goal.
+        controller: plans and swaps subtrees above the tree (``MissionExecutive.setup``), if any.
+        provided_keys: blackboard keys written from outside the tree (by the controller).
+        observers: extra tick observers of the mission (closed when it ends).
+        target_reports: the targets reported so far, one JSON-ready dict each, in order; every
+            new one is published on ``/vlnav/report`` (with ``mission_id`` and ``instruction``).
+        details: extra fields for the final ``/vlnav/report`` message.
+        close: releases what the factory started (worker threads), called once the mission ended.
     """
 
     root: py_trees.behaviour.Behaviour
     subtask: Callable[[], str]
     targets_found: Callable[[], list[str]]
     candidates: Callable[[], list[tuple[float, float, str]]] | None = None
+    controller: MissionController | None = None
+    provided_keys: tuple[str, ...] = ()
+    observers: Sequence[TickObserver] = ()
+    target_reports: Callable[[], list[dict[str, Any]]] | None = None
+    details: Callable[[], dict[str, Any]] | None = None
+    close: Callable[[], None] | None = None
 
 
 MissionFactory = Callable[[MissionContext, str], MissionTree]
@@ -140,16 +169,23 @@ def mission_grid(params: NodeParams, first_pose_xy: tuple[float, float]) -> Occu
 class _MissionPublisher:
     """A ``TickObserver`` that publishes the status, tree, frontiers, candidates and map at their rates."""
 
-    def __init__(self, owner: VlnavNode, tree: MissionTree) -> None:
+    def __init__(self, owner: VlnavNode, tree: MissionTree, mission_id: str, instruction: str) -> None:
         self.owner = owner
         self.tree = tree
+        self.mission_id = mission_id
+        self.instruction = instruction
+        self.reports_published = 0
+        self._last_subtask: str | None = None
         self._next_status = -math.inf
         self._next_map = -math.inf
 
     def on_tick(self, tick: int, ctx: MissionContext, root: py_trees.behaviour.Behaviour) -> None:
         now = ctx.clock.now()
         rates = self.owner.params.publish
-        if now >= self._next_status:
+        self.publish_reports()
+        subtask = self.tree.subtask()
+        # A new subtask is news: published at once, not at the next status period.
+        if now >= self._next_status or subtask != self._last_subtask:
             self._next_status = now + 1.0 / rates.status_hz
             self.publish_status(ctx, root, tick)
         if now >= self._next_map:
@@ -160,8 +196,9 @@ class _MissionPublisher:
         owner, now, frame = self.owner, ctx.clock.now(), self.owner.params.robot.map_frame
         tip = root.tip()
         active = None if tip is None else {"name": tip.name, "feedback": tip.feedback_message}
+        self._last_subtask = self.tree.subtask()
         owner.update_status(
-            subtask=self.tree.subtask(), targets_found=self.tree.targets_found(), active=active, ticks=tick
+            subtask=self._last_subtask, targets_found=self.tree.targets_found(), active=active, ticks=tick
         )
         owner.tree_pub.publish(String(data=tree_text(root)))
         targets = peek(ctx.keys.frontier_targets)
@@ -169,6 +206,20 @@ class _MissionPublisher:
         frontier_xy = np.zeros((0, 2)) if points is None else points
         owner.frontiers_pub.publish(conv.points_marker_array(frontier_xy, now, "frontiers", frame))
         owner.candidates_pub.publish(self._candidates(ctx, now, frame))
+
+    def publish_reports(self) -> None:
+        """Publish each target report not published yet on ``/vlnav/report``."""
+        if self.tree.target_reports is None:
+            return
+        reports = self.tree.target_reports()
+        new = reports[self.reports_published :]
+        for report in new:
+            message = {"mission_id": self.mission_id, "instruction": self.instruction, **report}
+            self.owner.report_pub.publish(String(data=json.dumps(message)))
+            log.info("mission %s: reported %s", self.mission_id, report.get("target", report))
+        self.reports_published += len(new)
+        if new:
+            self.owner.update_status(targets_found=self.tree.targets_found())
 
     def _candidates(self, ctx: MissionContext, now: float, frame: str) -> MarkerArray:
         if self.tree.candidates is not None:
@@ -189,8 +240,13 @@ class VlnavNode:
 
     Args:
         params: the node's parameters.
-        factory: builds the mission tree for an instruction.
+        factory: builds the mission tree for an instruction; ``None`` picks it by
+            ``params.mission.kind`` (a :class:`~executive.ros.vlnav_mission.VlnavMissionFactory`,
+            whose reasoner is built here, or :func:`exploration_mission`).
         context: the rclpy context (``None``: the default one, which must be initialised).
+
+    Raises:
+        executive.reasoners.backends.BackendConfigError: the configured reasoner cannot be built.
 
     Attributes:
         node: the rclpy node.
@@ -201,22 +257,26 @@ class VlnavNode:
     def __init__(
         self,
         params: NodeParams,
-        factory: MissionFactory = exploration_mission,
+        factory: MissionFactory | None = None,
         context: Context | None = None,
     ) -> None:
         ensure_ros_environment()
         allow_tree_setup_off_main_thread()
         self.params = params
-        self.factory = factory
         self.context = context
         self.node = rclpy.create_node(
             params.node_name,
             context=context,
             parameter_overrides=[Parameter("use_sim_time", Parameter.Type.BOOL, params.use_sim_time)],
         )
+        try:
+            self.factory = factory if factory is not None else self._default_factory()
+        except Exception:
+            self.node.destroy_node()
+            raise
         self.robot = RosRobot(self.node, params.robot)
         self.status_pub = self.node.create_publisher(String, STATUS_TOPIC, qos.latched_state_qos())
-        self.report_pub = self.node.create_publisher(String, REPORT_TOPIC, qos.latched_state_qos())
+        self.report_pub = self.node.create_publisher(String, REPORT_TOPIC, qos.report_qos())
         self.tree_pub = self.node.create_publisher(String, TREE_TOPIC, qos.display_qos())
         self.occupancy_pub = self.node.create_publisher(
             OccupancyGridMsg, OCCUPANCY_TOPIC, qos.latched_state_qos()
@@ -236,6 +296,14 @@ class VlnavNode:
         self._executor.add_node(self.node)
         self._spin_thread: threading.Thread | None = None
         self._publish_status()
+
+    def _default_factory(self) -> MissionFactory:
+        """The mission ``params.mission.kind`` names."""
+        if self.params.mission.kind == "exploration":
+            return exploration_mission
+        from executive.ros.vlnav_mission import VlnavMissionFactory
+
+        return VlnavMissionFactory(self.params, self.node)
 
     # ------------------------------------------------------------------ lifecycle
     def start(self) -> None:
@@ -370,6 +438,7 @@ class VlnavNode:
         ctx: MissionContext | None = None
         result: MissionResult | None = None
         error: str | None = None
+        observer: _MissionPublisher | None = None
         try:
             self.robot.reset()
             clock = RosClock(self.node, self.params.clock)
@@ -385,6 +454,7 @@ class VlnavNode:
                 executive.cancel()
             self.update_status(state="running", subtask=observer.tree.subtask())
             result = executive.run()
+            observer.publish_reports()
             observer.publish_status(ctx, executive.root, result.ticks)
             self.publish_map(ctx.grid, clock.now())
         except StaleInputError as exc:
@@ -393,7 +463,16 @@ class VlnavNode:
             log.exception("mission %s could not run", mission_id)
             error = repr(exc)
         finally:
-            self._finish(mission_id, instruction, ctx, result, error, events)
+            tree = None if observer is None else observer.tree
+            details: dict[str, Any] = {}
+            if tree is not None and tree.details is not None:
+                try:
+                    details = tree.details()
+                except Exception:
+                    log.exception("mission %s: could not collect the report details", mission_id)
+            self._finish(mission_id, instruction, ctx, result, error, events, details)
+            if tree is not None and tree.close is not None:
+                tree.close()
 
     def _build(
         self, mission_id: str, instruction: str, clock: RosClock, events: Counter[str]
@@ -423,8 +502,19 @@ class VlnavNode:
             self.robot.set_map_consumer(lambda received: self._merge_map(ctx, received))
         tree = self.factory(ctx, instruction)
         executive = MissionExecutive(MissionLimits(time_limit_s=m.time_limit_s, tick_hz=m.tick_hz))
-        observer = _MissionPublisher(self, tree)
-        executive.setup(ctx, tree.root, [observer])
+        observer = _MissionPublisher(self, tree, mission_id, instruction)
+        try:
+            executive.setup(
+                ctx,
+                tree.root,
+                [observer, *tree.observers],
+                tree.controller,
+                provided_keys=tree.provided_keys,
+            )
+        except Exception:
+            if tree.close is not None:
+                tree.close()
+            raise
         return ctx, executive, observer
 
     def _merge_map(self, ctx: MissionContext, received: conv.ReceivedMap) -> None:
@@ -443,6 +533,7 @@ class VlnavNode:
         result: MissionResult | None,
         error: str | None,
         events: Counter[str],
+        details: dict[str, Any] | None = None,
     ) -> None:
         """Publish the final status and the report; a mission that never ran is failed or cancelled."""
         if result is not None:
@@ -457,6 +548,7 @@ class VlnavNode:
             error = str(halted)
         status = self.status()
         report = {
+            "type": "mission",
             "mission_id": mission_id,
             "instruction": instruction,
             "outcome": outcome,
@@ -472,6 +564,7 @@ class VlnavNode:
             "targets_found": status.get("targets_found", []),
             "waypoints_sent": self.robot.waypoints_sent,
             "events": dict(events),
+            **(details or {}),
         }
         with self._lock:
             self.last_result = result

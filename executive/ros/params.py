@@ -22,6 +22,9 @@ import yaml
 ScanSource = Literal["scan", "cloud", "map"]
 CommandOutput = Literal["way_point", "goal_pose"]
 WaypointMode = Literal["vertex", "lookahead", "final"]
+MissionKind = Literal["vlnav", "exploration"]
+DetectorSource = Literal["auto", "simulated", "topic"]
+ReasonerKind = Literal["embedded", "openai", "llamacpp"]
 
 
 class ParamsError(ValueError):
@@ -85,15 +88,20 @@ class CameraParams:
     """One RGB-D camera the node listens to, and where it sits on the robot.
 
     Attributes:
-        name: camera name (``CameraFrame.name``).
+        name: camera name (``CameraFrame.name``; external detections name their camera by it).
         color_topic: ``sensor_msgs/Image`` colour topic.
         depth_topic: ``sensor_msgs/Image`` depth topic (``32FC1`` metres or ``16UC1`` mm), aligned to colour.
         info_topic: ``sensor_msgs/CameraInfo`` topic of the colour image.
         forward_m: optical centre ahead of the odometry origin, metres (robot frame x).
+        left_m: optical centre left of the odometry origin, metres (robot frame y).
         height_m: optical centre above the floor, metres.
         yaw_offset_rad: optical axis heading relative to the robot's x axis, radians CCW.
         pitch_rad: downward tilt, radians (positive looks down).
-        max_skew_s: colour and depth whose stamps differ more than this are not paired, seconds.
+        max_skew_s: colour and depth (and segmentation) whose stamps differ more than this are not
+            paired, seconds.
+        segmentation_topic: simulation only: a ``32SC1`` ``sensor_msgs/Image`` of scene-object
+            indices (``-1``: none) aligned to colour, as ``vlnav sim-ros`` publishes for its
+            simulated detector; ``null`` on a real camera (frames then carry no segmentation).
     """
 
     name: str
@@ -101,10 +109,12 @@ class CameraParams:
     depth_topic: str
     info_topic: str
     forward_m: float = 0.0
+    left_m: float = 0.0
     height_m: float = 0.6
     yaw_offset_rad: float = 0.0
     pitch_rad: float = 0.0
     max_skew_s: float = 0.1
+    segmentation_topic: str | None = None
 
     def __post_init__(self) -> None:
         _require_positive(self, "max_skew_s")
@@ -142,6 +152,9 @@ class RosRobotParams:
         republish_hz: way points (or the goal pose) are re-published this often while following, Hz.
         watchdog_hz: how often stale inputs are checked while following (wall clock), Hz.
         cameras: the cameras to listen to (none by default: exploration needs only the scan).
+        sim_camera_profile: simulation only: also listen to every camera ``vlnav sim-ros --cameras``
+            publishes for this robot profile (``spot``, ``rover``), with the profile's mounts and
+            the segmentation topics (``executive.ros.sim_topics``); ``null`` on a robot.
     """
 
     map_frame: str = "map"
@@ -163,6 +176,7 @@ class RosRobotParams:
     republish_hz: float = 5.0
     watchdog_hz: float = 10.0
     cameras: tuple[CameraParams, ...] = ()
+    sim_camera_profile: str | None = None
 
     def __post_init__(self) -> None:
         _require_positive(
@@ -178,6 +192,14 @@ class RosRobotParams:
         names = [c.name for c in self.cameras]
         if len(set(names)) != len(names):
             raise FieldError("cameras", f"camera names must be unique, got {names}")
+        if self.sim_camera_profile is not None:
+            from sim.profiles import PROFILES  # here: params must stay importable on its own
+
+            if self.sim_camera_profile not in PROFILES:
+                raise FieldError(
+                    "sim_camera_profile",
+                    f"must be one of {', '.join(sorted(PROFILES))}, got {self.sim_camera_profile!r}",
+                )
 
 
 @dataclass(frozen=True)
@@ -202,6 +224,12 @@ class MissionParams:
     """The mission the node runs for an instruction.
 
     Attributes:
+        kind: ``vlnav`` (the task planner's plan for the instruction, executed as swapped subtask
+            subtrees until every target is reported) or ``exploration`` (explore until the map is
+            done, whatever the instruction says).
+        method: the VL-Nav variant or baseline (``executive.methods``: ``vlnav``, ``vlnav-no-ibtp``,
+            ``vlnav-no-curiosity``, ``vlfm``, ``frontier``); ``vlfm`` and ``frontier`` take the
+            instruction's literal nouns as targets whatever ``reasoner.kind`` says.
         time_limit_s: mission deadline, seconds of ROS time.
         tick_hz: tree tick rate, Hz of ROS time.
         resolution_m: occupancy grid cell size, metres.
@@ -212,6 +240,8 @@ class MissionParams:
         robot_radius_m: footprint radius used by the planner, metres.
     """
 
+    kind: MissionKind = "vlnav"
+    method: str = "vlnav"
     time_limit_s: float = 600.0
     tick_hz: float = 10.0
     resolution_m: float = 0.1
@@ -230,6 +260,102 @@ class MissionParams:
             raise FieldError(
                 "bounds", f"must be [xmin, ymin, xmax, ymax] with max > min, got {list(self.bounds)}"
             )
+        from executive.methods import METHODS  # here: params must stay importable on its own
+
+        if self.method not in METHODS:
+            raise FieldError("method", f"must be one of {', '.join(METHODS)}, got {self.method!r}")
+
+
+@dataclass(frozen=True)
+class PerceptionParams:
+    """Where a VL-Nav mission's detections come from, and where its best views go.
+
+    Attributes:
+        detector: ``simulated`` (the in-process simulated detector over the segmentation images of
+            ``vlnav sim-ros``; needs the scene's object table from ``scene_topic``), ``topic``
+            (detections of an external detector node on ``detections_topic``), or ``auto``
+            (``simulated`` when the object table has arrived by the time a mission starts,
+            else ``topic``).
+        detections_topic: ``std_msgs/String`` JSON detections in (``executive.ros.detections``).
+        prompts_topic: ``std_msgs/String`` JSON list of the prompts to detect, out (latched), for
+            the external detector.
+        scene_topic: ``std_msgs/String`` JSON object table of the simulated scene, in (latched;
+            simulation only, ``executive.ros.sim_topics``).
+        scene_wait_s: with ``auto``/``simulated``, how long a mission start waits for the object
+            table when it has not arrived yet, seconds (wall clock).
+        max_detection_age_s: external detections older than this (ROS time, against the frame
+            they would be attached to) are dropped, seconds.
+        match_tolerance_s: an external detection stamped up to this much after a frame still
+            belongs to it (stamps rounded differently), seconds.
+        seed: seed of the simulated detector's noise.
+        images_dir: where best-view images are written (one folder per mission; the reasoner sees
+            their paths); ``null`` keeps them in memory only.
+        max_images: best views whose pixels are held in memory (count).
+    """
+
+    detector: DetectorSource = "auto"
+    detections_topic: str = "/vlnav/detections"
+    prompts_topic: str = "/vlnav/prompts"
+    scene_topic: str = "/sim/scene_objects"
+    scene_wait_s: float = 2.0
+    max_detection_age_s: float = 2.0
+    match_tolerance_s: float = 0.05
+    seed: int = 0
+    images_dir: str | None = None
+    max_images: int = 64
+
+    def __post_init__(self) -> None:
+        _require_positive(self, "max_detection_age_s")
+        for name in ("scene_wait_s", "match_tolerance_s"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value >= 0):
+                raise FieldError(name, f"must be >= 0, got {value}")
+        if self.max_images < 1:
+            raise FieldError("max_images", f"must be >= 1, got {self.max_images}")
+
+
+@dataclass(frozen=True)
+class ReasonerParams:
+    """The task planner's reasoner (``executive.reasoners.backends.make_reasoner``).
+
+    Options left ``null`` fall back to their environment variables (``VLNAV_OPENAI_BASE_URL``,
+    ``VLNAV_OPENAI_MODEL``, ``VLNAV_LLAMACPP_MODEL``, ...); the API key is read from
+    ``VLNAV_OPENAI_API_KEY`` only, so it never sits in a parameter file.
+
+    Attributes:
+        kind: ``embedded`` (offline, default), ``openai`` (an OpenAI-compatible server, e.g. on a
+            GPU machine) or ``llamacpp`` (a GGUF model in this process).
+        base_url: ``openai``: the server's base URL, e.g. ``http://gpu-host:8000/v1``.
+        model: ``openai``: the model name the server serves.
+        model_path: ``llamacpp``: the GGUF file.
+        mmproj_path: ``llamacpp``: the vision projector GGUF, if any.
+        timeout_s: ``openai``/``llamacpp``: per-request timeout, seconds (wall clock).
+        latency_s: apply each planner answer exactly this long after the call (ROS time) for
+            reproducible simulation runs; ``null`` applies answers as soon as they arrive (a robot).
+    """
+
+    kind: ReasonerKind = "embedded"
+    base_url: str | None = None
+    model: str | None = None
+    model_path: str | None = None
+    mmproj_path: str | None = None
+    timeout_s: float | None = None
+    latency_s: float | None = None
+
+    def __post_init__(self) -> None:
+        if self.timeout_s is not None:
+            _require_positive(self, "timeout_s")
+        if self.latency_s is not None and not (math.isfinite(self.latency_s) and self.latency_s >= 0):
+            raise FieldError("latency_s", f"must be >= 0, got {self.latency_s}")
+
+    def backend_options(self) -> dict[str, Any]:
+        """The options ``make_reasoner`` takes for ``kind`` (unset ones left out)."""
+        names = {
+            "embedded": (),
+            "openai": ("base_url", "model", "timeout_s"),
+            "llamacpp": ("model_path", "mmproj_path", "timeout_s"),
+        }[self.kind]
+        return {name: getattr(self, name) for name in names if getattr(self, name) is not None}
 
 
 @dataclass(frozen=True)
@@ -257,7 +383,9 @@ class NodeParams:
         use_sim_time: follow ``/clock`` instead of the system clock (the ``use_sim_time`` ROS parameter).
         robot: inputs, staleness and command output.
         clock: sleeping on ROS time.
-        mission: the mission map and limits.
+        mission: the mission kind, method, map and limits.
+        perception: where detections come from (VL-Nav missions).
+        reasoner: the task planner's reasoner (VL-Nav missions).
         publish: display rates.
     """
 
@@ -266,6 +394,8 @@ class NodeParams:
     robot: RosRobotParams = field(default_factory=RosRobotParams)
     clock: RosClockParams = field(default_factory=RosClockParams)
     mission: MissionParams = field(default_factory=MissionParams)
+    perception: PerceptionParams = field(default_factory=PerceptionParams)
+    reasoner: ReasonerParams = field(default_factory=ReasonerParams)
     publish: PublishParams = field(default_factory=PublishParams)
 
 
@@ -394,11 +524,16 @@ __all__ = [
     "CameraParams",
     "CloudSlice",
     "CommandOutput",
+    "DetectorSource",
     "FieldError",
+    "MissionKind",
     "MissionParams",
     "NodeParams",
     "ParamsError",
+    "PerceptionParams",
     "PublishParams",
+    "ReasonerKind",
+    "ReasonerParams",
     "RosClockParams",
     "RosRobotParams",
     "ScanSource",

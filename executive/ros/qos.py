@@ -10,9 +10,11 @@ both durabilities (a TRANSIENT_LOCAL one only transient-local publishers).
 - ``/map`` input: RELIABLE, TRANSIENT_LOCAL, keep last 1, as map_server and slam_toolbox latch it.
 - Commands out (``/way_point``, ``/goal_pose``): RELIABLE, VOLATILE, keep last 5, what FAR's
   local planner and Nav2's ``bt_navigator`` (``/goal_pose``) subscribe with.
-- State out (``/vlnav/status``, ``/vlnav/report``, ``/vlnav/occupancy``, ``/vlnav/path``):
+- State out (``/vlnav/status``, ``/vlnav/occupancy``, ``/vlnav/path``, ``/vlnav/prompts``):
   RELIABLE, TRANSIENT_LOCAL, keep last 1: a late subscriber (RViz, a test, an operator's
-  ``ros2 topic echo``) gets the latest one at once.
+  ``ros2 topic echo``) gets the latest one at once. The simulator's ``/sim/scene_objects`` too.
+- ``/vlnav/report``: RELIABLE, TRANSIENT_LOCAL, keep last 20: one message per reported target
+  and one per mission end, so a late subscriber still gets the recent ones.
 - Displays out (``/vlnav/tree``, ``/vlnav/frontiers``, ``/vlnav/candidates``): RELIABLE,
   VOLATILE, keep last 1.
 - Operator inputs (``/vlnav/instruction``, ``/vlnav/detections``): RELIABLE, VOLATILE, keep last
@@ -53,6 +55,11 @@ def command_qos() -> QoSProfile:
 def latched_state_qos() -> QoSProfile:
     """Latest-state outputs: reliable, transient local, keep last 1."""
     return _profile(1, reliable=True, latched=True)
+
+
+def report_qos() -> QoSProfile:
+    """``/vlnav/report``: reliable, transient local, keep last 20."""
+    return _profile(20, reliable=True, latched=True)
 
 
 def display_qos() -> QoSProfile:

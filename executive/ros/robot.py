@@ -3,7 +3,8 @@
 Inputs: ``nav_msgs/Odometry`` (the pose, map frame) and one scan source, a planar
 ``sensor_msgs/LaserScan``, a ``sensor_msgs/PointCloud2`` flattened to a planar scan (the CMU
 stack's ``/registered_scan``, registered in the map frame) or a ``nav_msgs/OccupancyGrid`` merged
-into the mission map; optionally RGB-D cameras. Outputs: ``/way_point``
+into the mission map; optionally RGB-D cameras (from the simulator also their segmentation
+images, ``32SC1``). Outputs: ``/way_point``
 (``geometry_msgs/PointStamped``: the next path vertex, or a look-ahead point, re-published as the
 robot advances) or ``/goal_pose`` (``geometry_msgs/PoseStamped``: the path's end, once per path),
 and the whole path on ``/vlnav/path``.
@@ -45,6 +46,7 @@ from sensor_msgs.msg import LaserScan as LaserScanMsg
 from executive.ros import conversions as conv
 from executive.ros import qos
 from executive.ros.params import CameraParams, RosRobotParams
+from executive.ros.sim_topics import robot_cameras
 from memory.occupancy import FREE, OCCUPIED, GridUpdate, OccupancyGrid
 from memory.types import CameraFrame, CameraIntrinsics, LaserScan, Observation, Pose2D
 
@@ -179,6 +181,7 @@ class _CameraState:
     intrinsics: CameraIntrinsics | None = None
     color: tuple[float, npt.NDArray[np.uint8]] | None = None
     depth: tuple[float, npt.NDArray[np.float32]] | None = None
+    segmentation: tuple[float, npt.NDArray[np.int32]] | None = None
 
 
 class RosRobot:
@@ -221,8 +224,12 @@ class RosRobot:
         else:
             node.create_subscription(OccupancyGridMsg, p.map_topic, self._on_map, qos.map_input_qos())
         self._cameras: dict[str, _CameraState] = {}
-        for cam in p.cameras:
+        for cam in robot_cameras(p):
             self._cameras[cam.name] = _CameraState(cam)
+            if cam.segmentation_topic is not None:
+                node.create_subscription(
+                    Image, cam.segmentation_topic, self._camera_cb(cam.name, "segmentation"), qos.sensor_qos()
+                )
             node.create_subscription(
                 Image, cam.color_topic, self._camera_cb(cam.name, "color"), qos.sensor_qos()
             )
@@ -326,18 +333,26 @@ class RosRobot:
         stamp = conv.time_from_msg(msg.header.stamp)
         if kind == "color":
             cam.color = (stamp, conv.rgb_from_msg(msg))
-        else:
+        elif kind == "depth":
             cam.depth = (stamp, conv.depth_from_msg(msg))
+        else:
+            cam.segmentation = (stamp, conv.segmentation_from_msg(msg))
         if cam.color is None or cam.depth is None or cam.intrinsics is None:
             return
-        if abs(cam.color[0] - cam.depth[0]) > cam.params.max_skew_s:
+        skew = cam.params.max_skew_s
+        if abs(cam.color[0] - cam.depth[0]) > skew:
+            return
+        wants_segmentation = cam.params.segmentation_topic is not None
+        if wants_segmentation and (
+            cam.segmentation is None or abs(cam.color[0] - cam.segmentation[0]) > skew
+        ):
             return
         with self._lock:
             matched = self._pose_at(cam.color[0])
             if matched is None:
                 return
             self._frames.append(_camera_frame(cam, matched[0]))
-        cam.color = cam.depth = None
+        cam.color = cam.depth = cam.segmentation = None
 
     # ------------------------------------------------------------------ staleness
     def input_ages(self) -> dict[str, float | None]:
@@ -546,21 +561,44 @@ def _camera_frame(cam: _CameraState, pose: Pose2D) -> CameraFrame:
     """A ``CameraFrame`` from a paired colour + depth at ``pose`` (the robot pose at the image stamp)."""
     assert cam.color is not None and cam.depth is not None and cam.intrinsics is not None
     p = cam.params
-    c, s = math.cos(pose.yaw), math.sin(pose.yaw)
     rgb, depth = cam.color[1], cam.depth[1]
     if depth.shape != rgb.shape[:2]:
         raise conv.ConversionError(f"depth: {depth.shape} does not match colour {rgb.shape[:2]}")
+    if cam.segmentation is not None and cam.params.segmentation_topic is not None:
+        segmentation = cam.segmentation[1]
+        if segmentation.shape != rgb.shape[:2]:
+            raise conv.ConversionError(
+                f"segmentation: {segmentation.shape} does not match colour {rgb.shape[:2]}"
+            )
+    else:
+        segmentation = np.full(depth.shape, -1, dtype=np.int32)
     return CameraFrame(
         name=p.name,
         t=cam.color[0],
         rgb=rgb,
         depth=depth,
-        segmentation=np.full(depth.shape, -1, dtype=np.int32),
+        segmentation=segmentation,
         intrinsics=cam.intrinsics,
-        position=(pose.x + p.forward_m * c, pose.y + p.forward_m * s, p.height_m),
-        yaw=pose.yaw + p.yaw_offset_rad,
+        position=camera_position(p, pose),
+        yaw=camera_yaw(p, pose),
         pitch=p.pitch_rad,
     )
+
+
+def camera_position(params: CameraParams, pose: Pose2D) -> tuple[float, float, float]:
+    """Map-frame optical centre of a camera mounted per ``params`` on the robot at ``pose``, metres."""
+    c, s = math.cos(pose.yaw), math.sin(pose.yaw)
+    return (
+        pose.x + params.forward_m * c - params.left_m * s,
+        pose.y + params.forward_m * s + params.left_m * c,
+        params.height_m,
+    )
+
+
+def camera_yaw(params: CameraParams, pose: Pose2D) -> float:
+    """Map-frame heading of the camera's optical axis, radians in ``(-pi, pi]``."""
+    yaw = pose.yaw + params.yaw_offset_rad
+    return math.atan2(math.sin(yaw), math.cos(yaw))
 
 
 def _empty_scan() -> LaserScan:
@@ -572,6 +610,8 @@ __all__ = [
     "RosRobot",
     "StaleInputError",
     "apply_map_state",
+    "camera_position",
+    "camera_yaw",
     "final_heading",
     "next_vertex",
     "point_at",

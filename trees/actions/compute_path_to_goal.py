@@ -6,9 +6,11 @@ import numpy as np
 from py_trees.common import Status
 
 from trees.base import MissionBehaviour
-from trees.context import Goal, MissionContext, merge_updates, path_length
+from trees.context import Goal, GoalSource, MissionContext, merge_updates, path_length
 
 PLANNER_CONSUMER = "planner"
+SNAP_TOLERANCE_M = 0.3
+"""A frontier goal the planner had to move farther than this counts as a failed goal, metres."""
 
 
 class ComputePathToGoal(MissionBehaviour):
@@ -40,6 +42,11 @@ class ComputePathToGoal(MissionBehaviour):
             self.feedback_message = f"{result.error}: {result.message}"
             return Status.FAILURE
         path = np.asarray(result.path, dtype=np.float64)
+        snapped = float(np.hypot(*(path[-1] - np.asarray(goal.xy)))) if len(path) else 0.0
+        if goal.kind == GoalSource.FRONTIER and snapped > SNAP_TOLERANCE_M:
+            # The planner moved an unreachable frontier goal to the nearest free spot; going there
+            # once may reveal the way, going there again would loop without seeing anything new.
+            self.ctx.report_goal_failure(goal.xy, "goal unreachable (snapped)")
         self.write(self.ctx.keys.path, path)
         self.ctx.emit(
             "path_planned", goal=list(goal.xy), length_m=round(path_length(path), 3), waypoints=len(path)

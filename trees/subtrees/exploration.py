@@ -26,6 +26,7 @@ from skills.frontiers import FrontierParams
 from skills.verification import TargetLike
 from trees.actions.compute_path_to_goal import ComputePathToGoal
 from trees.actions.follow_path import FollowPath, FollowPathParams
+from trees.actions.mark_goal_visited import MarkGoalVisited
 from trees.actions.select_frontier_goal import FrontierPolicy, SelectFrontierGoal
 from trees.actions.update_frontiers import UpdateFrontiers
 from trees.conditions.is_candidate_found import CandidateCheck, CandidateParams, IsCandidateFound
@@ -98,7 +99,7 @@ def _keep_exploring(
     step = py_trees.composites.Sequence(
         "ExploreStep",
         memory=True,
-        children=[SelectFrontierGoal(ctx, policy), ComputePathToGoal(ctx), travel],
+        children=[SelectFrontierGoal(ctx, policy), ComputePathToGoal(ctx), travel, MarkGoalVisited(ctx)],
     )
     return py_trees.decorators.FailureIsRunning(
         "KeepExploring", py_trees.decorators.SuccessIsRunning("StepDone", step)
