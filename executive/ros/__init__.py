@@ -140,6 +140,8 @@ def ros_subprocess_env(base: Mapping[str, str] | None = None, domain_id: int | N
 
 __all__ = [
     "DEFAULT_RMW",
+    "MAX_TEST_DOMAIN",
+    "MIN_TEST_DOMAIN",
     "RosUnavailableError",
     "ensure_ros_environment",
     "isolated_domain_id",

@@ -109,7 +109,7 @@ def test_streamed_pieces_become_one_openai_shaped_answer() -> None:
 def test_the_deadline_stops_generation_at_the_next_token() -> None:
     server = FakeServer([delta("x")] * 100, pause_s=0.02)
     start = time.monotonic()
-    with pytest.raises(ReasonerError, match=r"no answer from fake within the 0\.1 s deadline"):
+    with pytest.raises(ReasonerError, match=r"no answer from fake within 0\.10 s"):
         InProcessTransport(server, "fake").complete({"messages": []}, timeout_s=0.1)
     assert server.delivered < 20 and time.monotonic() - start < 1.0
 
@@ -212,9 +212,14 @@ def test_in_process_verification_scores_every_candidate(smollm: LlamaCppReasoner
         Candidate(node_id="umb_3", label="umbrella", caption="black folding umbrella", confidence=0.8),
         Candidate(node_id="cane_1", label="walking stick", caption="wooden cane", confidence=0.5),
     ]
-    verification = smollm.verify(target, candidates)
+    recorder = RecordingTransport(smollm.transport)
+    reasoner = ChatReasoner(recorder, smollm.model, timeout_s=40, params=smollm.params)
+    reasoner.structured_output = "llguidance"
+    verification = reasoner.verify(target, candidates)
     assert set(verification.scores) == {"umb_3", "cane_1"}
     assert verification.node_id in (None, "umb_3", "cane_1")
+    content = recorder.responses[0]["choices"][0]["message"]["content"]
+    assert content.startswith('{"node_id": ') and "\n" not in content  # the grammar was applied
 
 
 def test_a_call_runs_beside_ticks_and_stops_at_its_deadline(smollm: LlamaCppReasoner) -> None:
@@ -241,7 +246,7 @@ def test_a_call_runs_beside_ticks_and_stops_at_its_deadline(smollm: LlamaCppReas
     assert ticks >= 0.2 * elapsed / 0.01
     hurried = ChatReasoner(smollm.transport, smollm.model, timeout_s=0.05, params=smollm.params)
     start = time.monotonic()
-    with pytest.raises(ReasonerError, match=r"within the 0\.1 s deadline"):
+    with pytest.raises(ReasonerError, match=r"within the 0\.05 s deadline"):
         hurried.label_room(["stove", "fridge", "sink"])
     assert time.monotonic() - start < 10.0  # prompt evaluation, then the first token stops it
 

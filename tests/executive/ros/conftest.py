@@ -1,21 +1,55 @@
 """ROS test fixtures: an isolated loopback DDS domain per test process and a fresh rclpy context per test.
 
-The domain id is derived from the pid (1..101) and discovery is limited to localhost, so parallel
-test workers and other engineers' processes never see each other's topics. Every test that needs
-rclpy takes the ``ros_context`` fixture; where the ROS wheels are absent the tests are not collected.
+Domain ids (1..101) are reserved with an advisory file lock held for the life of the test process
+(:func:`reserve_domain`, starting from one derived from the pid), and discovery is limited to
+localhost, so parallel test workers and other engineers' test runs never share a domain. Every
+test that needs rclpy takes the ``ros_context`` fixture; where the ROS wheels are absent the tests
+are not collected.
 """
 
 from __future__ import annotations
 
+import fcntl
 import os
+import tempfile
 import time
 from collections.abc import Callable, Iterator
+from pathlib import Path
+from typing import IO
 
 import pytest
 
-from executive.ros import isolated_domain_id, ros_installed, use_loopback
+from executive.ros import MAX_TEST_DOMAIN, MIN_TEST_DOMAIN, isolated_domain_id, ros_installed, use_loopback
 
-DOMAIN_ID = isolated_domain_id()
+_LOCK_DIR = Path(tempfile.gettempdir()) / "vlnav-ros-test-domains"
+_held: list[IO[bytes]] = []  # the locks of this process, released when it exits
+
+
+def reserve_domain(seed: int | None = None) -> int:
+    """A ``ROS_DOMAIN_ID`` no other test process holds, reserved until this process exits.
+
+    Starts at ``isolated_domain_id(seed)`` and takes the next free one.
+
+    Raises:
+        RuntimeError: every test domain is taken.
+    """
+    _LOCK_DIR.mkdir(exist_ok=True)
+    first = isolated_domain_id(seed)
+    span = MAX_TEST_DOMAIN - MIN_TEST_DOMAIN + 1
+    for k in range(span):
+        domain = MIN_TEST_DOMAIN + (first - MIN_TEST_DOMAIN + k) % span
+        handle = (_LOCK_DIR / f"{domain}.lock").open("ab")
+        try:
+            fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            handle.close()
+            continue
+        _held.append(handle)
+        return domain
+    raise RuntimeError(f"all ROS test domains {MIN_TEST_DOMAIN}..{MAX_TEST_DOMAIN} are in use")
+
+
+DOMAIN_ID = reserve_domain()
 use_loopback(DOMAIN_ID)
 os.environ.setdefault("RMW_IMPLEMENTATION", "rmw_fastrtps_cpp")
 

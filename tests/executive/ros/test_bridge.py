@@ -20,10 +20,12 @@ from rclpy.node import Node
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import CameraInfo, Image
 from sensor_msgs.msg import LaserScan as LaserScanMsg
+from std_msgs.msg import String
 
 from executive.ros import conversions as conv
 from executive.ros import qos
 from executive.ros.bridge import BridgeParams, SimBridge, ground_truth_planner
+from executive.ros.sim_topics import SCENE_OBJECTS_TOPIC, scene_objects_from_json
 from sim.scenes import load_scene
 from tests.executive.ros.conftest import spin_until
 
@@ -182,6 +184,44 @@ def test_cameras_are_published_with_their_intrinsics(make_bridge) -> None:
     image, info = listener.images[0], listener.infos[0]
     assert image.encoding == "rgb8" and conv.rgb_from_msg(image).shape == (84, 112, 3)
     assert (info.width, info.height) == (112, 84) and info.header.frame_id == "front_left_optical_frame"
+
+
+def test_segmentation_and_the_object_table_are_published_for_the_simulated_detector(
+    make_bridge, ros_context: Context
+) -> None:
+    bridge, listener, executor = make_bridge(cameras=True)
+    node = rclpy.create_node("perception_listener", context=ros_context)
+    try:
+        segmentations: list[Image] = []
+        tables: list[String] = []
+        node.create_subscription(
+            Image, "/camera/front_left/segmentation", segmentations.append, qos.sensor_qos()
+        )
+        node.create_subscription(String, SCENE_OBJECTS_TOPIC, tables.append, qos.latched_state_qos())
+        executor.add_node(node)
+        assert spin_until(executor, lambda: bool(tables))  # latched: published once, at start
+        name, objects = scene_objects_from_json(tables[0].data)
+        assert name == "two_rooms" and objects == bridge.sim.scene.objects
+        assert spin_until(
+            executor, lambda: bridge._segmentation_pubs["front_left"].get_subscription_count() > 0
+        )
+        bridge.publish_state()
+        assert spin_until(executor, lambda: bool(segmentations) and bool(listener.images))
+        segmentation, image = segmentations[0], listener.images[0]
+        assert segmentation.encoding == "32SC1" and segmentation.header.stamp == image.header.stamp
+        ids = conv.segmentation_from_msg(segmentation)
+        rendered = bridge.sim.robot.cameras[0].render(bridge.sim.robot.pose, 0.0)  # the same view again
+        np.testing.assert_array_equal(ids, rendered.segmentation)
+        assert ids.shape == (84, 112) and set(np.unique(ids)) <= {-1, 0}
+    finally:
+        node.destroy_node()
+
+
+def test_without_ground_truth_perception_neither_is_published(make_bridge) -> None:
+    bridge, _, _ = make_bridge(cameras=True, ground_truth_perception=False)
+    assert bridge._segmentation_pubs == {}
+    topics = {name for name, _ in bridge.node.get_topic_names_and_types()}
+    assert SCENE_OBJECTS_TOPIC not in topics and "/camera/front_left/color/image_raw" in topics
 
 
 def test_run_stops_after_the_duration_at_the_real_time_factor(make_bridge) -> None:

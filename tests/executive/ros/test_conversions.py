@@ -186,6 +186,17 @@ def test_rgb_and_depth_round_trip() -> None:
     np.testing.assert_array_equal(conv.depth_from_msg(conv.depth_to_msg(depth, 1.0, "cam")), depth)
 
 
+def test_segmentation_round_trip_keeps_negative_indices() -> None:
+    segmentation = np.array([[-1, 0, 7], [2**20, -1, 3]], dtype=np.int32)
+    msg = conv.segmentation_to_msg(segmentation, 2.0, "cam")
+    assert msg.encoding == "32SC1" and msg.step == 12
+    back = conv.segmentation_from_msg(msg)
+    assert back.dtype == np.int32
+    np.testing.assert_array_equal(back, segmentation)
+    with pytest.raises(conv.ConversionError, match="not a segmentation encoding"):
+        conv.segmentation_from_msg(conv.depth_to_msg(np.zeros((2, 3), np.float32), 2.0, "cam"))
+
+
 def test_bgr_with_row_padding_and_millimetre_depth() -> None:
     msg = Image(height=1, width=2, encoding="bgr8", step=8)
     msg.data = [3, 2, 1, 6, 5, 4, 0, 0]  # two BGR pixels and two padding bytes

@@ -146,7 +146,11 @@ def _params(**robot: Any) -> NodeParams:
     return NodeParams(
         robot=RosRobotParams(**{**defaults, **robot}),
         mission=MissionParams(
-            bounds=(0.0, 0.0, 4.0, 3.0), margin_m=0.5, robot_radius_m=0.2, time_limit_s=60.0
+            kind="exploration",
+            bounds=(0.0, 0.0, 4.0, 3.0),
+            margin_m=0.5,
+            robot_radius_m=0.2,
+            time_limit_s=60.0,
         ),
     )
 
@@ -196,7 +200,7 @@ def test_instruction_runs_the_mission_to_success_with_waypoints_and_status(make_
     assert final["outcome"] == "succeeded" and final["failure_cause"] is None and final["targets_found"] == []
     assert wait_until(lambda: bool(operator.reports))
     report = operator.reports[-1]
-    assert report["success"] and report["instruction"] == "find the mug"
+    assert report["type"] == "mission" and report["success"] and report["instruction"] == "find the mug"
     assert report["waypoints_sent"] >= 1 and report["path_length_m"] > 0.5
     assert report["explored_area_m2"] > 8.0  # most of the 12 m² room (walls and margin excluded)
     assert wait_until(lambda: bool(operator.trees) and bool(operator.maps) and bool(operator.frontiers))

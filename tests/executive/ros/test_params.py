@@ -64,6 +64,23 @@ vlnav:
         ({"robot": {"cameras": [{"name": "a"}]}}, "robot.cameras[0].color_topic", "is required"),
         ({"robot": {"odometry_topic": ""}}, "robot.odometry_topic", "non-empty string"),
         ({"publish": []}, "publish", "expected a mapping"),
+        ({"mission": {"kind": "patrol"}}, "mission.kind", "must be one of vlnav, exploration"),
+        ({"mission": {"method": "vlmaps"}}, "mission.method", "must be one of vlnav, vlnav-no-ibtp"),
+        (
+            {"robot": {"sim_camera_profile": "drone"}},
+            "robot.sim_camera_profile",
+            "must be one of rover, spot",
+        ),
+        (
+            {"perception": {"detector": "yolo"}},
+            "perception.detector",
+            "must be one of auto, simulated, topic",
+        ),
+        ({"perception": {"max_images": 0}}, "perception.max_images", "must be >= 1"),
+        ({"perception": {"scene_wait_s": -1}}, "perception.scene_wait_s", "must be >= 0"),
+        ({"reasoner": {"kind": "gpt"}}, "reasoner.kind", "must be one of embedded, openai, llamacpp"),
+        ({"reasoner": {"timeout_s": 0}}, "reasoner.timeout_s", "must be > 0"),
+        ({"reasoner": {"api_key": "sk-"}}, "reasoner.api_key", "unknown key"),
     ],
 )
 def test_bad_values_name_the_field(data: dict[str, object], field: str, reason: str) -> None:
@@ -85,3 +102,44 @@ def test_missing_and_malformed_files(tmp_path: Path) -> None:
         load_params(tmp_path / "nope.yaml")
     with pytest.raises(ParamsError, match="not valid YAML"):
         load_params(_write(tmp_path, "robot: [unclosed"))
+
+
+def test_vlnav_mission_perception_and_reasoner_sections(tmp_path: Path) -> None:
+    text = """
+mission: {kind: vlnav, method: vlnav-no-ibtp}
+robot:
+  sim_camera_profile: spot
+  cameras:
+    - {name: arm, color_topic: /c, depth_topic: /d, info_topic: /i, left_m: 0.2, segmentation_topic: /s}
+perception: {detector: topic, detections_topic: /detector/out, images_dir: /tmp/views, seed: 3}
+reasoner: {kind: openai, base_url: "http://gpu:8000/v1", model: qwen3-vl-8b, timeout_s: 30, latency_s: null}
+"""
+    params = load_params(_write(tmp_path, text))
+    assert (params.mission.kind, params.mission.method) == ("vlnav", "vlnav-no-ibtp")
+    assert params.robot.sim_camera_profile == "spot"
+    assert params.robot.cameras[0].left_m == 0.2 and params.robot.cameras[0].segmentation_topic == "/s"
+    p = params.perception
+    assert (p.detector, p.detections_topic, p.images_dir, p.seed) == (
+        "topic",
+        "/detector/out",
+        "/tmp/views",
+        3,
+    )
+    r = params.reasoner
+    assert r.backend_options() == {
+        "base_url": "http://gpu:8000/v1",
+        "model": "qwen3-vl-8b",
+        "timeout_s": 30.0,
+    }
+    assert r.latency_s is None
+    defaults = NodeParams()
+    assert (defaults.mission.kind, defaults.perception.detector, defaults.reasoner.kind) == (
+        "vlnav",
+        "auto",
+        "embedded",
+    )
+    assert defaults.reasoner.backend_options() == {}
+    llama = params_from_dict(
+        {"reasoner": {"kind": "llamacpp", "model_path": "/m.gguf", "base_url": "ignored"}}
+    )
+    assert llama.reasoner.backend_options() == {"model_path": "/m.gguf"}

@@ -18,6 +18,8 @@ def test_profiles() -> None:
     assert qos.latched_state_qos().depth == 1
     assert qos.command_qos().reliability == ReliabilityPolicy.RELIABLE
     assert qos.describe(qos.latched_state_qos()) == "reliable, transient_local, keep_last(1)"
+    # Target reports and the mission report: a late subscriber gets the recent ones, not just the last.
+    assert qos.describe(qos.report_qos()) == "reliable, transient_local, keep_last(20)"
 
 
 def test_best_effort_sensor_subscriber_hears_a_reliable_publisher(ros_context: Context) -> None:

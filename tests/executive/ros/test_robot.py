@@ -358,6 +358,59 @@ def test_camera_frames_are_paired_and_placed_on_the_robot(make_rig) -> None:
     assert (frame.segmentation == -1).all()
 
 
+def test_segmentation_is_paired_too_and_side_mounts_are_placed(make_rig) -> None:
+    cam = CameraParams(
+        "left",
+        "/cam/color",
+        "/cam/depth",
+        "/cam/info",
+        forward_m=0.1,
+        left_m=0.4,
+        yaw_offset_rad=math.pi / 2,
+        segmentation_topic="/cam/segmentation",
+    )
+    robot, base = make_rig(cameras=(cam,))
+    pose = Pose2D(1.0, 2.0, 0.0)
+    _fresh(robot, base, pose)
+    intr = CameraIntrinsics(width=4, height=3, fx=2.0, fy=2.0, cx=2.0, cy=1.5)
+    segmentation = np.array([[-1, 0, 0, 1], [-1, -1, 1, 1], [2, 2, 2, -1]], dtype=np.int32)
+    frames: list[Any] = []
+    t = base.now()
+
+    def publish_without_segmentation() -> None:
+        base.pub(CameraInfo, "/cam/info").publish(conv.camera_info_to_msg(intr, t, "left_optical"))
+        base.pub(Image, "/cam/color").publish(
+            conv.rgb_to_msg(np.zeros((3, 4, 3), np.uint8), t, "left_optical")
+        )
+        base.pub(Image, "/cam/depth").publish(
+            conv.depth_to_msg(np.ones((3, 4), np.float32), t, "left_optical")
+        )
+        base.pose(pose, stamp=t)
+        base.scan([5.0] * 8)
+
+    deadline = time.monotonic() + 0.5
+    while time.monotonic() < deadline:  # colour and depth alone never make a frame
+        publish_without_segmentation()
+        frames.extend(robot.observe().cameras)
+        time.sleep(0.02)
+    assert frames == []
+
+    def got_frame() -> bool:
+        base.pub(Image, "/cam/segmentation").publish(
+            conv.segmentation_to_msg(segmentation, t, "left_optical")
+        )
+        base.pose(pose, stamp=t)
+        base.scan([5.0] * 8)
+        frames.extend(robot.observe().cameras)
+        return bool(frames)
+
+    assert wait_until(got_frame)
+    frame = frames[0]
+    np.testing.assert_array_equal(frame.segmentation, segmentation)
+    assert frame.position == pytest.approx((1.1, 2.4, 0.6))  # 0.1 m ahead, 0.4 m to the left
+    assert frame.yaw == pytest.approx(math.pi / 2)
+
+
 def test_bad_paths_are_rejected(make_rig) -> None:
     robot, _ = make_rig()
     for bad in (np.zeros((0, 2)), np.array([[0.0, math.nan]]), np.zeros((3, 3))):
