@@ -1,7 +1,12 @@
 """Planner benchmark: the FAR-style visibility-graph planner vs C++ grid A* (pyastar2d) and networkx A*.
 
 Workloads, all at 0.05 m per cell with a 0.3 m robot radius, every planner on the same inflated
-grid and the same start/goal cells, in this process:
+grid and the same start/goal cells, in this process, the planners' calls interleaved query by query
+(so that load from other processes hits them alike). pyastar2d is called through its public
+``astar_path`` (which copies the weight grid per call); ours includes validating the query.
+pyastar2d prices a diagonal step like a straight one and lets diagonal steps squeeze between two
+blocked cells (corner cutting, which our collision rule forbids), so its paths are usually longer
+in Euclidean length but can occasionally slip through a pinch ours must go around.
 
 * **Random-rectangle maps** at 1000^2, 2000^2 and 5000^2 cells (50, 100 and 250 m squares) with
   about one box per 50 m^2, sides 0.5-6 m. Reported: the median query time of ours and of
@@ -89,16 +94,21 @@ def path_length_cells(path: npt.NDArray[np.int32]) -> float:
 
 
 def _time_each(
-    fn: Callable[[Cell, Cell], float], pairs: list[tuple[Cell, Cell]]
-) -> tuple[list[float], list[float]]:
-    """Call ``fn(start, goal)`` per pair (one warm-up call first); times (ms) and returned lengths."""
-    fn(*pairs[0])
-    times, lengths = [], []
+    fns: list[Callable[[Cell, Cell], float]], pairs: list[tuple[Cell, Cell]]
+) -> list[tuple[list[float], list[float]]]:
+    """Run every ``fn(start, goal)`` per pair, interleaved (so load changes hit all alike).
+
+    One warm-up call each first. Returns per function its times (ms) and returned lengths.
+    """
+    for fn in fns:
+        fn(*pairs[0])
+    out: list[tuple[list[float], list[float]]] = [([], []) for _ in fns]
     for s, g in pairs:
-        t0 = time.perf_counter()
-        lengths.append(fn(s, g))
-        times.append((time.perf_counter() - t0) * 1000.0)
-    return times, lengths
+        for fn, (times, lengths) in zip(fns, out, strict=True):
+            t0 = time.perf_counter()
+            lengths.append(fn(s, g))
+            times.append((time.perf_counter() - t0) * 1000.0)
+    return out
 
 
 def _ours(planner: VisibilityGraphPlanner, grid: OccupancyGrid) -> Callable[[Cell, Cell], float]:
@@ -177,8 +187,7 @@ def _random_map_records(n: int, n_queries: int, quick: bool, rng: np.random.Gene
     build_ms, _ = median_ms(lambda: planner.update(grid, None), repeats=repeats, warmup=0)
     blocked = planner.costmap.blocked
     pairs = random_pairs(~blocked, n_queries, rng)
-    ours_t, ours_len = _time_each(_ours(planner, grid), pairs)
-    peer_t, peer_len = _time_each(_pyastar(blocked), pairs)
+    (ours_t, ours_len), (peer_t, peer_len) = _time_each([_ours(planner, grid), _pyastar(blocked)], pairs)
     ours_ms, peer_ms = statistics.median(ours_t), statistics.median(peer_t)
     workload = f"query random-rects {n}x{n}"
     goal = not quick and n == GOAL_SIZE
@@ -201,7 +210,7 @@ def _random_map_records(n: int, n_queries: int, quick: bool, rng: np.random.Gene
     if not quick and n <= 1000:
         nx_run, nx_build_ms = _networkx(blocked)
         few = pairs[: min(len(pairs), 8)]
-        nx_t, nx_len = _time_each(nx_run, few)
+        ((nx_t, nx_len),) = _time_each([nx_run], few)
         ours_few = ours_t[: len(few)]
         records.append(
             BenchRecord(
@@ -327,8 +336,7 @@ def _scene_records(n_queries: int, rng: np.random.Generator) -> list[BenchRecord
         build_ms, _ = median_ms(_builder(planner, grid), repeats=3, warmup=0)
         blocked = planner.costmap.blocked
         pairs = random_pairs(~blocked, n_queries, rng)
-        ours_t, ours_len = _time_each(_ours(planner, grid), pairs)
-        peer_t, peer_len = _time_each(_pyastar(blocked), pairs)
+        (ours_t, ours_len), (peer_t, peer_len) = _time_each([_ours(planner, grid), _pyastar(blocked)], pairs)
         extra = {
             "shape": list(mask.shape),
             "queries": len(pairs),

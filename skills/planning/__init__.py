@@ -5,7 +5,8 @@ How the grid is interpreted (both planners share it, see :mod:`skills.planning.c
 * **Inflation.** A cell is *blocked* when its centre lies within ``robot_radius_m`` of the centre
   of an OCCUPIED cell (the occupied cells dilated by a disc). Paths are for the robot's centre.
 * **Unknown space.** UNKNOWN cells are never inflated. By default they are obstacles, so paths stay
-  in known free space and frontier goals next to unknown space remain reachable. With
+  in known free space and frontier goals next to unknown space remain reachable. Unknown specks
+  thinner than 3 cells (gaps between far LiDAR rays) count as free (``fill_unknown_specks``). With
   ``attempt_unknown`` they are traversable and the length of every segment through them is
   multiplied by ``unknown_cost_factor`` (FAR's *attemptable* planning); after each map update,
   :meth:`VisibilityGraphPlanner.path_blocked` tells whether such an attempt has been blocked by what
@@ -22,11 +23,19 @@ How the grid is interpreted (both planners share it, see :mod:`skills.planning.c
 The visibility graph (:mod:`skills.planning.visibility_graph`) has nodes at the convex vertices of
 simplified obstacle polygons (:mod:`skills.planning.polygons`) and edges between mutually visible
 nodes that pass each other's corners tangentially, within ``max_edge_length_m``. A query connects
-the start and goal to the nodes they see and runs A* with a Euclidean heuristic
-(:mod:`skills.planning.graph_search`). Map updates rebuild only the tiles a change touches and the
-edges that cross it (FAR's dynamic visibility update). Results are :class:`PlanResult`: a path in
-the map frame (metres) or a :class:`PlanErrorCode` with a message, never None or an exception for a
-bad goal.
+the start and goal to the nodes they see in that range (any range in open space, where none is),
+runs A* with a Euclidean heuristic (:mod:`skills.planning.graph_search`) and string-pulls the
+result, which undoes most of the detours the range limit causes in open space (measured: at most
+2 % longer than unlimited edges on the built-in scenes and 100 m random maps). Map updates
+rebuild only the tiles a change touches and the edges that cross it (FAR's dynamic visibility
+update). Results are :class:`PlanResult`: a path in the map frame (metres) or a
+:class:`PlanErrorCode` with a message, never None or an exception for a bad goal.
+
+Modules: ``params`` (:class:`PlannerParams`), ``results`` (:class:`PlanResult`,
+:class:`PlanErrorCode`), ``costmap`` (cell classes), ``line_of_sight`` (segment checks),
+``polygons`` (outlines and nodes), ``visibility_graph`` (edges and local updates),
+``graph_search`` (A*), ``endpoints`` (query validation and start snapping), ``grid_astar`` (the
+reference) and ``planner`` (the facade).
 """
 
 from skills.planning.grid_astar import GridAStarPlanner

@@ -106,7 +106,11 @@ class Costmap:
         self.reach_cells = max(self.inflation_cells, 2 if fill_unknown_specks else 0)
         self.blocked: BoolGrid = self._inflate(grid.state == OCCUPIED)
         self.unknown: BoolGrid = self._unknown_of(grid.state, self.blocked)
-        self.checker = SegmentChecker(self.blocked, self.unknown)
+        # Inflated obstacles are at least 2 * inflation + 1 cells wide, so samples this far apart
+        # rarely step over one (and when they do the exact count still catches it).
+        self.checker = SegmentChecker(
+            self.blocked, self.unknown, sample_spacing=max(4.0, 2.0 * self.inflation_cells)
+        )
 
     def matches(self, grid: OccupancyGrid) -> bool:
         """Whether ``grid`` has this costmap's shape, resolution and origin (so a refresh is valid)."""

@@ -104,7 +104,8 @@ def resolve_endpoints(
 
 def _inside(costmap: Costmap, rc: FloatArray) -> bool:
     h, w = costmap.shape
-    return bool(np.all(np.isfinite(rc))) and 0.0 <= rc[0] < h and 0.0 <= rc[1] < w
+    r, c = float(rc[0]), float(rc[1])
+    return math.isfinite(r) and math.isfinite(c) and 0.0 <= r < h and 0.0 <= c < w
 
 
 def _cell(rc: FloatArray) -> tuple[int, int]:

@@ -12,6 +12,8 @@ START = -1
 GOAL = -2
 """Id of the query's goal in a :class:`GraphPath`."""
 
+_NONE: Mapping[int, float] = {}
+
 
 @dataclass(frozen=True)
 class GraphPath:
@@ -36,6 +38,7 @@ def astar(
     start_edges: Mapping[int, float],
     goal_edges: Mapping[int, float],
     direct_cost: float = math.inf,
+    extra: Mapping[int, Mapping[int, float]] | None = None,
 ) -> GraphPath:
     """Cheapest path from the start to the goal through graph nodes.
 
@@ -45,6 +48,7 @@ def astar(
         start_edges: node id -> cost of the edge from the start to that node.
         goal_edges: node id -> cost of the edge from that node to the goal.
         direct_cost: cost of the direct start-to-goal edge, ``inf`` when the goal is not visible.
+        extra: more node-to-node edges for this query only (node id -> {neighbour: cost}).
 
     Returns:
         The path, or ``found=False`` when the goal cannot be reached.
@@ -58,28 +62,32 @@ def astar(
         parent[GOAL] = START
         heapq.heappush(open_list, (direct_cost, direct_cost, GOAL))
     expanded = 0
+    # Local names: this loop is the hot path of a query.
+    push, pop, g_get, inf = heapq.heappush, heapq.heappop, g.get, math.inf
     while open_list:
-        _, cost, node = heapq.heappop(open_list)
+        _, cost, node = pop(open_list)
         if node in closed or cost > g[node]:
             continue
         if node == GOAL:
             return GraphPath(True, _unwind(parent), cost, expanded)
         closed.add(node)
         expanded += 1
-        edges = start_edges if node == START else adjacency.get(node, {})
-        for nbr, w in edges.items():
-            new_cost = cost + w
-            if new_cost < g.get(nbr, math.inf):
-                g[nbr] = new_cost
-                parent[nbr] = node
-                heapq.heappush(open_list, (new_cost + heuristic[nbr], new_cost, nbr))
+        edges = start_edges if node == START else adjacency.get(node, _NONE)
+        more = _NONE if extra is None or node == START else extra.get(node, _NONE)
+        for group in (edges, more):
+            for nbr, w in group.items():
+                new_cost = cost + w
+                if new_cost < g_get(nbr, inf):
+                    g[nbr] = new_cost
+                    parent[nbr] = node
+                    push(open_list, (new_cost + heuristic[nbr], new_cost, nbr))
         to_goal = goal_edges.get(node)
         if to_goal is not None:
             new_cost = cost + to_goal
-            if new_cost < g.get(GOAL, math.inf):
+            if new_cost < g_get(GOAL, inf):
                 g[GOAL] = new_cost
                 parent[GOAL] = node
-                heapq.heappush(open_list, (new_cost, new_cost, GOAL))
+                push(open_list, (new_cost, new_cost, GOAL))
     return GraphPath(False, expanded=expanded)
 
 

@@ -30,7 +30,7 @@ BoolGrid = npt.NDArray[np.bool_]
 _EPS = 1e-9
 # Largest number of (segment, strip) pairs evaluated at once; bounds temporary memory (~200 MB).
 _CHUNK_STRIPS = 1 << 21
-# Sample spacing (cells) and samples per vectorised round of the rejection pass.
+# Default sample spacing (cells) and samples per first vectorised round of the rejection pass.
 _SAMPLE_SPACING = 4.0
 _SAMPLES_PER_ROUND = 8
 
@@ -58,9 +58,12 @@ class SegmentChecker:
     Args:
         blocked: ``(H, W)`` bool, cells no path may touch.
         unknown: ``(H, W)`` bool, unknown cells (counted so that paths through them can be costed).
+        sample_spacing: cells between the samples of the quick rejection pass. Only speed depends on
+            it (results are exact either way): about the narrowest blocked region is best, e.g. the
+            inflation radius, since obstacles that wide are rarely stepped over.
     """
 
-    def __init__(self, blocked: BoolGrid, unknown: BoolGrid) -> None:
+    def __init__(self, blocked: BoolGrid, unknown: BoolGrid, sample_spacing: float = _SAMPLE_SPACING) -> None:
         h, w = blocked.shape
         self._h, self._w = int(h), int(w)
         # One cumulative sum carries both counts: value = blocked * K + unknown, K > any row length.
@@ -68,6 +71,7 @@ class SegmentChecker:
         self._dtype = np.int32 if self._k * self._k < np.iinfo(np.int32).max else np.int64
         self._blocked = blocked
         self._unknown = unknown
+        self._spacing = max(float(sample_spacing), 1.0)
         # Row r of _rows is [0, cumsum(row r)]: column m holds the sum of the cells left of m.
         self._rows = np.zeros((h, w + 1), dtype=self._dtype)
         self._cols = np.zeros((w, h + 1), dtype=self._dtype)
@@ -149,7 +153,7 @@ class SegmentChecker:
         n = len(a)
         d = b - a
         length = np.hypot(d[:, 0], d[:, 1])
-        n_samples = np.maximum(np.ceil(length / _SAMPLE_SPACING).astype(np.int64), 1)
+        n_samples = np.maximum(np.ceil(length / self._spacing).astype(np.int64), 1)
         hit = np.zeros(n, dtype=bool)
         flat_blocked = self._blocked.reshape(-1)
         alive = np.arange(n)

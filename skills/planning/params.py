@@ -26,8 +26,11 @@ class PlannerParams:
             traversable (at ``unknown_cost_factor``) or treated as an obstacle.
         tile_size_m: side of the square tiles the map is split into for local polygon updates,
             metres; a map change rebuilds only the tiles it touches.
-        max_edge_length_m: longest node-to-node visibility edge, metres (FAR connects nodes inside
-            a local range). Longer straight stretches are chained through intermediate nodes.
+        max_edge_length_m: longest visibility edge, metres (FAR connects nodes inside a local
+            range); a query's start and goal connect within it too, unless nothing is in range.
+            Longer straight stretches are chained through intermediate corners and then
+            string-pulled. Cost: build, update and query time grow with it; in large open halls
+            (the factory scene) a few paths come out up to ~10 % longer than at 40 m.
         start_snap_radius_m: a start inside the inflation margin is moved to the nearest
             traversable cell within this radius, metres, before START_OCCUPIED is declared.
         goal_snap_radius_m: the same for the goal, metres; 0 disables goal snapping.

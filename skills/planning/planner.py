@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import logging
 import math
 
@@ -19,6 +20,10 @@ from skills.planning.results import PlanErrorCode, PlannerNotReadyError, PlanRes
 from skills.planning.visibility_graph import GraphUpdateStats, VisibilityGraph
 
 logger = logging.getLogger(__name__)
+
+NOTCH_CELLS = 2.0
+"""A corner closer than this (cells) to the start or goal gets its edges tested with its exact wedge
+for that query (the point may sit in a one-cell notch), see :meth:`VisibilityGraph.tangent_at`."""
 
 FloatArray = npt.NDArray[np.float64]
 
@@ -120,15 +125,22 @@ class VisibilityGraphPlanner:
         direct_len = float(np.linalg.norm(ep.goal - ep.start))
         if ep.start_cell == ep.goal_cell or (math.isfinite(direct) and direct <= direct_len):
             return self._result(ep, np.array([ep.start, ep.goal]), start_xy, goal_xy, "direct")
-        start_edges = self._connect(ep.start, attempt)
-        goal_edges = self._connect(ep.goal, attempt)
-        heuristic = np.zeros(graph.capacity)
         live = graph.usable(attempt)
+        notch = self._notch_nodes(live, ep)
+        start_edges, goal_edges = self._connect(live, ep, attempt, notch)
+        heuristic = np.zeros(graph.capacity)
         heuristic[live] = np.hypot(graph.pos[live, 0] - ep.goal[0], graph.pos[live, 1] - ep.goal[1])
-        found = astar(graph.adjacency(attempt), heuristic.tolist(), start_edges, goal_edges, direct)
+        found = astar(
+            graph.adjacency(attempt),
+            heuristic.tolist(),
+            start_edges,
+            goal_edges,
+            direct,
+            extra=self._notch_edges(live, notch, attempt),
+        )
         if found.found:
-            pts = self._shortcut(np.array([self._point(ep, n) for n in found.nodes]), attempt)
-            if self.path_clear_grid(pts, attempt):
+            pts, clear = self._shortcut(np.array([self._point(ep, n) for n in found.nodes]), attempt)
+            if clear:
                 return self._result(ep, pts, start_xy, goal_xy, "visibility graph")
             logger.warning("visibility-graph path failed the grid check; falling back to grid A*")
         return self._fallback(ep, attempt, start_xy, goal_xy)
@@ -140,52 +152,136 @@ class VisibilityGraphPlanner:
             return ep.goal
         return self.graph.pos[node]
 
-    def _connect(self, point: FloatArray, attempt: bool) -> dict[int, float]:
-        """Edges from ``point`` (grid coordinates) to every node it sees tangentially (any range).
+    def _notch_nodes(self, live: npt.NDArray[np.int64], ep: Endpoints) -> npt.NDArray[np.bool_]:
+        """Per node of ``live``: its corner lies within :data:`NOTCH_CELLS` of the start or goal.
 
-        Unlike node-to-node edges these are not limited to ``max_edge_length_m``: the query's
-        first and last legs may cross open space to a far corner.
+        The graph's edges are pruned with each corner's wedge at the scale of its outline, which
+        treats the notch of a one-cell staircase step as filled. A start or goal inside such a
+        notch leaves through the corners next to it, so for those corners the exact wedge is used.
         """
-        return self._visible(self.graph.usable(attempt), point, attempt)
+        corners = self.graph.corner_points(live)
+        near = np.zeros(len(live), dtype=bool)
+        for point in (ep.start, ep.goal):
+            near |= np.hypot(corners[:, 0] - point[0], corners[:, 1] - point[1]) < NOTCH_CELLS
+        return near
 
-    def _shortcut(self, pts: FloatArray, attempt: bool) -> FloatArray:
-        """Greedy string pulling: from each kept point, jump to the farthest later one it sees.
+    def _notch_edges(
+        self, live: npt.NDArray[np.int64], notch: npt.NDArray[np.bool_], attempt: bool
+    ) -> dict[int, dict[int, float]]:
+        """Edges from the notch corners' nodes, tested with their exact wedge."""
+        extra: dict[int, dict[int, float]] = {}
+        for nid in live[notch].tolist():
+            for other, cost in self._visible(
+                live, self.graph.pos[nid], attempt, notch, exact_self=nid
+            ).items():
+                if other != nid:
+                    extra.setdefault(nid, {})[other] = cost
+                    extra.setdefault(other, {})[nid] = cost
+        return extra
 
-        Node-to-node edges are range-limited, so in open space the graph path may chain through
-        extra corners; a direct segment is taken when it costs no more than the chain it replaces.
+    def _shortcut(self, pts: FloatArray, attempt: bool) -> tuple[FloatArray, bool]:
+        """Greedy string pulling, and the check of the result against the grid.
+
+        From each kept point the path jumps to the farthest later point it sees, when that costs
+        no more than the chain it replaces (node-to-node edges are range-limited, so in open space
+        the graph path may chain through extra corners). Every segment of the result is one of the
+        segments tested here, so this is also the final grid check.
+
+        Returns:
+            The shortened path (grid coordinates) and whether all its segments are clear.
         """
-        if len(pts) <= 2:
-            return pts
-        graph, costmap = self.graph, self.costmap
-        steps = graph.edge_costs(costmap, pts[:-1], pts[1:], attempt)
-        along = np.concatenate(([0.0], np.cumsum(steps)))
+        n = len(pts)
+        if n < 2:
+            return pts, True
+        # Consecutive segments and every chord that skips points, in one batch.
+        i_idx, j_idx = np.triu_indices(n, k=1)
+        cost = self.graph.edge_costs(self.costmap, pts[i_idx], pts[j_idx], attempt)
+        consecutive = j_idx == i_idx + 1
+        along = np.concatenate(([0.0], np.cumsum(cost[consecutive])))
+        better = ~consecutive & (cost <= along[j_idx] - along[i_idx] + 1e-9)
+        farthest = np.arange(1, n + 1)  # by default, the next point
+        for i, j in zip(i_idx[better].tolist(), j_idx[better].tolist(), strict=True):
+            farthest[i] = max(farthest[i], j)
+        seg_cost = dict(zip(zip(i_idx.tolist(), j_idx.tolist(), strict=True), cost.tolist(), strict=True))
         keep = [0]
-        i = 0
-        while i < len(pts) - 1:
-            later = np.arange(i + 2, len(pts))
-            nxt = i + 1
-            if len(later):
-                direct = graph.edge_costs(
-                    costmap, np.broadcast_to(pts[i], (len(later), 2)), pts[later], attempt
-                )
-                ok = direct <= along[later] - along[i] + 1e-9
-                if ok.any():
-                    nxt = int(later[np.flatnonzero(ok)[-1]])
-            keep.append(nxt)
-            i = nxt
-        return pts[keep]
+        while keep[-1] < n - 1:
+            keep.append(int(farthest[keep[-1]]))
+        clear = all(math.isfinite(seg_cost[(a, b)]) for a, b in itertools.pairwise(keep))
+        return pts[keep], clear
 
-    def _visible(self, ids: npt.NDArray[np.int64], point: FloatArray, attempt: bool) -> dict[int, float]:
+    def _connect(
+        self, live: npt.NDArray[np.int64], ep: Endpoints, attempt: bool, notch: npt.NDArray[np.bool_]
+    ) -> tuple[dict[int, float], dict[int, float]]:
+        """The start's and the goal's edges to the nodes they reach tangentially (one batch).
+
+        Like node-to-node edges they are at most ``max_edge_length_m`` long (string pulling undoes
+        most detours that causes); a point with no reachable node in range, in open space, is
+        connected to every node it sees instead.
+        """
+        n = len(live)
+        ids = np.concatenate([live, live])
+        points = np.concatenate([np.broadcast_to(ep.start, (n, 2)), np.broadcast_to(ep.goal, (n, 2))])
+        cost, reached = self._reach(ids, points, attempt, np.concatenate([notch, notch]), in_range=True)
+        edges = []
+        for half in (0, 1):
+            mine = (reached >= half * n) & (reached < (half + 1) * n)
+            if not mine.any():
+                side = slice(half * n, (half + 1) * n)
+                far_cost, far = self._reach(ids[side], points[side], attempt, notch)
+                edges.append(dict(zip(live[far].tolist(), far_cost.tolist(), strict=True)))
+            else:
+                edges.append(dict(zip(ids[reached[mine]].tolist(), cost[mine].tolist(), strict=True)))
+        return edges[0], edges[1]
+
+    def _visible(
+        self,
+        ids: npt.NDArray[np.int64],
+        point: FloatArray,
+        attempt: bool,
+        notch: npt.NDArray[np.bool_],
+        exact_self: int = -1,
+    ) -> dict[int, float]:
+        """Cost of the segment from ``point`` to every node of ``ids`` in range it reaches tangentially.
+
+        ``exact_self`` is the node at ``point`` when ``point`` is a node: its own tangency is tested
+        too, with its exact wedge.
+        """
+        points = np.broadcast_to(point, (len(ids), 2))
+        cost, reached = self._reach(ids, points, attempt, notch, exact_self, in_range=True)
+        return dict(zip(ids[reached].tolist(), cost.tolist(), strict=True))
+
+    def _reach(
+        self,
+        ids: npt.NDArray[np.int64],
+        points: FloatArray,
+        attempt: bool,
+        notch: npt.NDArray[np.bool_],
+        exact_self: int = -1,
+        in_range: bool = False,
+    ) -> tuple[FloatArray, npt.NDArray[np.int64]]:
+        """Which segments ``points[k] -> node ids[k]`` are usable, and what they cost.
+
+        Tangency at the nodes uses the exact wedge for notch nodes (``notch``, aligned with
+        ``ids``) and the outline wedge otherwise. ``in_range`` keeps only segments up to
+        ``max_edge_length_m``.
+
+        Returns:
+            The costs of the usable segments and their indices into ``ids``.
+        """
         graph = self.graph
-        if len(ids) == 0:
-            return {}
-        pts = np.broadcast_to(point, (len(ids), 2))
-        ids = ids[graph.tangent_at(ids, pts)]
-        if len(ids) == 0:
-            return {}
-        cost = graph.edge_costs(self.costmap, np.broadcast_to(point, (len(ids), 2)), graph.pos[ids], attempt)
+        idx = np.arange(len(ids))
+        if in_range:  # first, as it is the cheapest test
+            d = graph.pos[ids] - points
+            idx = np.flatnonzero(
+                d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1] <= graph.max_edge_cells * graph.max_edge_cells
+            )
+        keep = graph.tangent_at(ids[idx], points[idx], exact=notch[idx])
+        if exact_self >= 0:
+            keep &= graph.tangent_at(np.full(len(idx), exact_self), graph.pos[ids[idx]], exact=True)
+        idx = idx[keep]
+        cost = graph.edge_costs(self.costmap, points[idx], graph.pos[ids[idx]], attempt)
         ok = np.isfinite(cost)
-        return dict(zip(ids[ok].tolist(), cost[ok].tolist(), strict=True))
+        return cost[ok], idx[ok]
 
     def path_clear_grid(self, grid_pts: FloatArray, attempt: bool) -> bool:
         """Whether every segment of a grid-coordinate polyline is clear in the current costmap."""

@@ -1,11 +1,16 @@
 """Obstacle polygons of the inflated grid and the graph nodes at their convex vertices (FAR-style).
 
 Per tile of the map, the blocked cells of a window (the tile grown by a margin) are traced with
-OpenCV contours and simplified with Douglas-Peucker (``cv2.approxPolyDP``). A vertex that is convex
-*for the obstacle* (a corner a shortest path can bend around) yields a graph node in the free cell
-diagonally outside it, along the outward bisector. A tile keeps only the vertices that lie inside
-the tile itself, so the nodes of a tile depend only on its window: a map change rebuilds exactly
-the tiles whose windows it touches, and a rebuilt map gives the same nodes as a local update.
+OpenCV contours (on the mask upsampled 2x, so that the outline follows the cells' squares) and
+simplified with Douglas-Peucker (``cv2.approxPolyDP``). A vertex that is convex *for the obstacle*
+(a square corner a shortest path can bend around) yields a graph node in the free cell diagonally
+across that corner; with zero tolerance these are exactly the corners that 8-connected grid paths
+turn at, which makes the graph's paths no longer than grid A*'s. Each node also records the
+wedge of its corner twice: the corner's own two sides, and the sides of the outline it belongs to
+with one-cell staircase steps looked past (rounded and slanted outlines are made of such steps),
+which the graph uses to prune edges. A tile keeps only the vertices that lie inside the tile
+itself, so the nodes of a tile depend only on its window: a map change rebuilds exactly the tiles
+whose windows it touches, and a rebuilt map gives the same nodes as a local update.
 
 Two masks are traced: the blocked cells alone (nodes for planning through unknown space) and, when
 the window holds unknown cells, blocked together with unknown (nodes that let known-space paths
@@ -31,7 +36,6 @@ BoolGrid = npt.NDArray[np.bool_]
 IntArray = npt.NDArray[np.int64]
 FloatArray = npt.NDArray[np.float64]
 
-_SQRT2 = math.sqrt(2.0)
 # Longest side (cells) of a staircase step whose inner corner is looked past (see _side_neighbour).
 _STEP_CELLS = 1.5
 # Diagonal offsets tried around the points of degenerate (zero-area) polygons, e.g. thin lines.
@@ -136,35 +140,6 @@ def _classify(points: FloatArray, cells: IntArray, is_hole: bool) -> Polygon:
     return Polygon(points, cells, is_hole, convex, degenerate=False)
 
 
-def _node_offsets(
-    p: tuple[int, int], prev: tuple[int, int], nxt: tuple[int, int]
-) -> list[list[tuple[int, int]]]:
-    """Node offsets (cells, from the vertex's cell) for the convex vertex at ``p``: groups of alternatives.
-
-    One node is placed per group (its first alternative that is traversable): beside the corner
-    along the outward bisector, and for a sharp corner (< 90 degrees) also beside each side, since
-    a path wrapping a spike cannot reach the bisector node from both sides.
-    """
-    # Plain floats: this runs once per vertex and numpy's per-call overhead dominates here.
-    na = math.hypot(prev[0] - p[0], prev[1] - p[1])
-    nb = math.hypot(nxt[0] - p[0], nxt[1] - p[1])
-    a0, a1 = (prev[0] - p[0]) / na, (prev[1] - p[1]) / na
-    b0, b1 = (nxt[0] - p[0]) / nb, (nxt[1] - p[1]) / nb
-    s0, s1 = a0 + b0, a1 + b1
-    norm = math.hypot(s0, s1)
-    if norm < 1e-9:
-        return []
-    o0, o1 = -s0 / norm, -s1 / norm
-    groups = [[(round(_SQRT2 * o0), round(_SQRT2 * o1)), (round(2 * _SQRT2 * o0), round(2 * _SQRT2 * o1))]]
-    if a0 * b0 + a1 * b1 > 1e-9:
-        for e0, e1, f0, f1 in ((a0, a1, b0, b1), (b0, b1, a0, a1)):
-            n0, n1 = -e1, e0
-            if n0 * f0 + n1 * f1 > 0:
-                n0, n1 = -n0, -n1
-            groups.append([(round(_SQRT2 * n0), round(_SQRT2 * n1))])
-    return groups
-
-
 def tile_nodes(
     blocked: BoolGrid,
     unknown: BoolGrid,
@@ -234,12 +209,8 @@ def _side_neighbour(pts: list[tuple[float, float]], convex: npt.NDArray[np.bool_
     return n
 
 
-def _sign(v: int) -> int:
-    return (v > 0) - (v < 0)
-
-
 class _NodePlacer:
-    """Collects the nodes of one tile: one per corner and group (see :func:`_node_offsets`)."""
+    """Collects the nodes of one tile: one per convex square corner (four per degenerate point)."""
 
     def __init__(self, blocked: BoolGrid, unknown: BoolGrid, tile: CellBox) -> None:
         self._blocked = blocked
@@ -271,7 +242,7 @@ class _NodePlacer:
             sides: tuple[tuple[float, float], ...]
             if poly.degenerate:
                 sides = (pts[j],) * 4
-                groups: list[list[tuple[int, int]]] = [[d] for d in _DIAGONALS]
+                offsets: tuple[tuple[int, int], ...] = _DIAGONALS
             else:
                 sides = (
                     pts[(j - 1) % k],
@@ -279,39 +250,41 @@ class _NodePlacer:
                     pts[_side_neighbour(pts, poly.convex, j, -1)],
                     pts[_side_neighbour(pts, poly.convex, j, +1)],
                 )
-                # The free cell diagonally across the square corner the vertex turns at.
-                groups = [[(1 if pts[j][0] > cell[0] + 0.5 else -1, 1 if pts[j][1] > cell[1] + 0.5 else -1)]]
-            for group in groups:
-                self._place_first(cell, pts[j], group, sides, poly.degenerate, known_only)
+                # The cell diagonally across the square corner the vertex turns at: the vertex lies
+                # a quarter cell inside that corner. (If it is blocked the corner is a pinch
+                # between two diagonal obstacles, which no path passes.)
+                offsets = ((1 if pts[j][0] > cell[0] + 0.5 else -1, 1 if pts[j][1] > cell[1] + 0.5 else -1),)
+            for offset in offsets:
+                self._place(cell, pts[j], offset, sides, poly.degenerate, known_only)
 
-    def _place_first(
+    def _place(
         self,
         cell: tuple[int, int],
         point: tuple[float, float],
-        group: list[tuple[int, int]],
+        offset: tuple[int, int],
         sides: tuple[tuple[float, float], ...],
         tip: bool,
         known_only: bool,
     ) -> None:
-        for dr, dc in group:
-            r, c = cell[0] + dr, cell[1] + dc
-            if not (0 <= r < self._h and 0 <= c < self._w) or self._blocked[r, c]:
-                continue
-            if known_only and self._unknown[r, c]:
-                continue
-            key = (r, c, point[0], point[1])
-            if key not in self._seen:
-                self._seen.add(key)
-                self._cells.append((r, c))
-                # Half a cell from the vertex cell's centre towards the node, per axis.
-                self._corners.append((cell[0] + 0.5 + 0.5 * _sign(dr), cell[1] + 0.5 + 0.5 * _sign(dc)))
-                self._prevs.append(sides[0])
-                self._nexts.append(sides[1])
-                self._outline_prevs.append(sides[2])
-                self._outline_nexts.append(sides[3])
-                self._tips.append(tip)
-                self._outline.append(known_only)
+        dr, dc = offset
+        r, c = cell[0] + dr, cell[1] + dc
+        if not (0 <= r < self._h and 0 <= c < self._w) or self._blocked[r, c]:
             return
+        if known_only and self._unknown[r, c]:
+            return
+        key = (r, c, point[0], point[1])
+        if key in self._seen:
+            return
+        self._seen.add(key)
+        self._cells.append((r, c))
+        # The square corner itself: half a cell from the vertex cell's centre towards the node.
+        self._corners.append((cell[0] + 0.5 + 0.5 * dr, cell[1] + 0.5 + 0.5 * dc))
+        self._prevs.append(sides[0])
+        self._nexts.append(sides[1])
+        self._outline_prevs.append(sides[2])
+        self._outline_nexts.append(sides[3])
+        self._tips.append(tip)
+        self._outline.append(known_only)
 
     def nodes(self) -> TileNodes:
         """The collected nodes."""
@@ -319,7 +292,15 @@ class _NodePlacer:
             empty = np.zeros((0, 2))
             none = np.zeros(0, dtype=bool)
             return TileNodes(
-                empty.astype(np.int64), *(empty.copy() for _ in range(5)), none, none.copy(), none.copy()
+                cells=empty.astype(np.int64),
+                corner_pts=empty,
+                prev_pts=empty,
+                next_pts=empty,
+                outline_prev_pts=empty,
+                outline_next_pts=empty,
+                always_tangent=none,
+                in_unknown=none,
+                on_unknown_outline=none,
             )
         cells = np.array(self._cells, dtype=np.int64)
         return TileNodes(

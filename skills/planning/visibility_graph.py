@@ -3,9 +3,10 @@
 Nodes come from :func:`skills.planning.polygons.tile_nodes`. An edge joins two nodes when
 
 1. they are at most ``max_edge_cells`` apart (FAR connects nodes within a local range),
-2. the segment passes both nodes *tangentially*: the two polygon neighbours of each node's vertex
-   lie on the same side of the segment's line (a shortest path only bends around a corner that it
-   wraps; other edges can never be on one - the reduced visibility graph), and
+2. the segment passes both nodes *tangentially*: at each node's obstacle corner, the two sides of
+   the obstacle's outline lie on the same side of the segment's line (a shortest path only bends
+   around a corner that it wraps; other edges can never be on one - the reduced visibility graph;
+   see :meth:`VisibilityGraph.tangent_at`), and
 3. the segment touches no blocked cell (exact grid line of sight).
 
 Edges that touch no unknown cell serve both kinds of query. Edges between two obstacle nodes that
@@ -14,10 +15,11 @@ fraction of their length. Nodes on the outline of unknown space get known-space 
 attempt mode unknown space is no obstacle to wrap around.
 
 Because each of these conditions depends only on the two nodes and the cells under the segment,
-a local update stays exact: when the cells of a box change, the tiles whose windows touch the box
-are re-extracted, their nodes and edges dropped and re-linked to every node within range, and every
-other pair whose segment crosses the box is re-tested. The graph afterwards equals the graph a
-full rebuild would give (node ids aside).
+a local update stays exact: when cells change, the tiles whose windows touch them are
+re-extracted; nodes that come out identical keep their id and edges, the others are dropped and
+the new ones linked to every node within range; and every remaining candidate pair (in range and
+tangent, visible or not - kept in a list) whose segment crosses a changed box is re-tested. The
+graph afterwards equals the graph a full rebuild would give (node ids aside).
 
 Positions are grid coordinates ``(row, col)`` in cells; lengths are in cells.
 """
@@ -39,12 +41,14 @@ logger = logging.getLogger(__name__)
 FloatArray = npt.NDArray[np.float64]
 IntArray = npt.NDArray[np.int64]
 
-# Cells the contour window extends beyond its tile: covers node offsets (<= 3 cells) with slack.
+# Cells the contour window extends beyond its tile: covers what a node depends on beyond its vertex
+# (its cell one step away, the outline up to two steps away), with slack. Sides longer than that are
+# clipped at the window's edge, which keeps their direction.
 WINDOW_MARGIN_CELLS = 8
 TANGENT_SLACK = 0.02
 """Sine (about 1 degree) by which a line must cut into a corner to be pruned (see
 :meth:`VisibilityGraph.tangent_at`); lines closer to tangent are kept, to be safe."""
-# Candidate searches use a slightly larger radius; the exact range test is in _link.
+# Candidate searches use a slightly larger radius; the exact range test is in _candidates.
 _RANGE_SLACK = 1e-6
 
 
@@ -110,6 +114,10 @@ class VisibilityGraph:
         # Ids of removed nodes, reused so that the arrays do not grow with every map update.
         self._free: list[int] = []
         self._tiles: dict[tuple[int, int], list[int]] = {}
+        # Every pair in range and tangent at both ends (visible or not): only their visibility can
+        # change with the map, so an update re-tests those of them that cross the changed cells.
+        self._cand_i = np.zeros(0, dtype=np.int64)
+        self._cand_j = np.zeros(0, dtype=np.int64)
         self.known_adj: dict[int, dict[int, float]] = {}
         self.attempt_adj: dict[int, dict[int, float]] = {}
 
@@ -158,21 +166,34 @@ class VisibilityGraph:
         mask = self.alive if attempt_unknown else self.alive & ~self.in_unknown
         return np.flatnonzero(mask)
 
-    def tangent_at(self, nodes: IntArray, points: FloatArray, outline: bool = False) -> npt.NDArray[np.bool_]:
+    def corner_points(self, nodes: IntArray) -> FloatArray:
+        """``(K, 2)`` grid coordinates of the obstacle corners the ``nodes`` wrap."""
+        out: FloatArray = self._corner[nodes]
+        return out
+
+    def tangent_at(
+        self, nodes: IntArray, points: FloatArray, exact: bool | npt.NDArray[np.bool_] = False
+    ) -> npt.NDArray[np.bool_]:
         """Whether the segment from ``nodes[i]`` to ``points[i]`` may bend around the node's corner.
 
         The test is made at the obstacle corner the node wraps, not at the node (which sits about
         a cell outside it): the segment is rejected when the directions from the corner to its two
-        polygon neighbours lie strictly on opposite sides of the direction towards ``points[i]``
-        (by more than :data:`TANGENT_SLACK` in sine). Such a line runs into the obstacle right at
-        the corner, so no shortest path bends there along it.
+        sides lie strictly on opposite sides of the direction towards ``points[i]`` (by more than
+        :data:`TANGENT_SLACK` in sine). Such a line runs into the obstacle right at the corner, so
+        no shortest path bends there along it.
+
+        By default the sides are those of the outline the corner belongs to, one-cell staircase
+        steps looked past, which prunes far more on rounded and slanted obstacles; stored edges use
+        it. ``exact`` (per node, or for all) uses the corner's own two sides instead: only they let
+        a path into the notch of a single step, where a query's start or goal may sit.
         """
         corner = self._corner[nodes]
         d = points - corner
-        ea = (self._oprev if outline else self._prev)[nodes] - corner
-        eb = (self._onext if outline else self._next)[nodes] - corner
-        # Sines of the angles between the direction and the two sides (lengths never 0 here).
         scale_d = np.hypot(d[:, 0], d[:, 1])
+        own = np.broadcast_to(np.asarray(exact, dtype=bool), (len(nodes),))[:, None]
+        ea = np.where(own, self._prev[nodes], self._oprev[nodes]) - corner
+        eb = np.where(own, self._next[nodes], self._onext[nodes]) - corner
+        # Sines of the angles between the direction and the two sides (side lengths are > 0).
         sa = _cross(d, ea) / (scale_d * np.hypot(ea[:, 0], ea[:, 1]) + 1e-12)
         sb = _cross(d, eb) / (scale_d * np.hypot(eb[:, 0], eb[:, 1]) + 1e-12)
         through = ((sa > TANGENT_SLACK) & (sb < -TANGENT_SLACK)) | (
@@ -206,7 +227,8 @@ class VisibilityGraph:
             pairs = cKDTree(self.pos[ids]).query_pairs(
                 self.max_edge_cells + _RANGE_SLACK, output_type="ndarray"
             )
-            self._link(costmap, ids[pairs[:, 0]], ids[pairs[:, 1]], fresh=True)
+            self._cand_i, self._cand_j = self._candidates(ids[pairs[:, 0]], ids[pairs[:, 1]])
+            self._link(costmap, self._cand_i, self._cand_j, fresh=True)
         logger.debug("visibility graph built: %d nodes, %d edges", self.node_count, self.edge_count)
 
     def update(self, costmap: Costmap, changed: IntArray) -> GraphUpdateStats:
@@ -226,36 +248,43 @@ class VisibilityGraph:
         keys = sorted(
             {k for b in boxes for k in self._tiles_touching(b.grown(WINDOW_MARGIN_CELLS, self._shape))}
         )
-        removed = 0
+        removed: list[int] = []
         added: list[IntArray] = []
         for key in keys:
-            n_removed, ids = self._replace_tile(costmap, key)
-            removed += n_removed
+            gone, ids = self._replace_tile(costmap, key)
+            removed += gone
             added.append(ids)
         new_ids = np.concatenate(added) if added else np.zeros(0, dtype=np.int64)
         is_new = np.zeros(self.capacity, dtype=bool)
         is_new[new_ids] = True
-        i_parts: list[IntArray] = []
-        j_parts: list[IntArray] = []
+        # Candidates of dropped nodes go (their ids may already be reused by new nodes).
+        dropped = np.zeros(self.capacity, dtype=bool)
+        dropped[removed] = True
+        stale = dropped[self._cand_i] | dropped[self._cand_j]
+        self._cand_i, self._cand_j = self._cand_i[~stale], self._cand_j[~stale]
+        # Pairs of surviving nodes whose segment crosses the change: visibility may have changed.
+        cross_i, cross_j = self._crossing(boxes)
+        # Pairs with a new node: new against every live node in range (new-new pairs once).
+        new_i: list[IntArray] = []
+        new_j: list[IntArray] = []
         live = np.flatnonzero(self.alive)
         if len(new_ids) and len(live) > 1:
             tree = cKDTree(self.pos[live])
             hits = tree.query_ball_point(self.pos[new_ids], self.max_edge_cells + _RANGE_SLACK)
             for nid, near in zip(new_ids.tolist(), hits, strict=True):
                 others = live[np.asarray(near, dtype=np.int64)]
-                # New-new pairs once (by id order); new-old pairs always.
                 others = others[(others != nid) & (~is_new[others] | (others > nid))]
-                i_parts.append(np.full(len(others), nid, dtype=np.int64))
-                j_parts.append(others)
-        crossing = self._old_pairs_crossing(boxes, np.flatnonzero(self.alive & ~is_new))
-        i_parts.append(crossing[0])
-        j_parts.append(crossing[1])
-        # Only pairs of surviving nodes can have an edge to drop; new nodes start without any.
-        may_exist = np.concatenate(
-            [np.zeros(sum(len(p) for p in i_parts[:-1]), dtype=bool), np.ones(len(crossing[0]), dtype=bool)]
+                new_i.append(np.full(len(others), nid, dtype=np.int64))
+                new_j.append(others)
+        fresh_i, fresh_j = self._candidates(
+            np.concatenate(new_i) if new_i else np.zeros(0, dtype=np.int64),
+            np.concatenate(new_j) if new_j else np.zeros(0, dtype=np.int64),
         )
-        tested = self._link(costmap, np.concatenate(i_parts), np.concatenate(j_parts), may_exist=may_exist)
-        return GraphUpdateStats(len(keys), removed, len(new_ids), tested)
+        self._cand_i = np.concatenate([self._cand_i, fresh_i])
+        self._cand_j = np.concatenate([self._cand_j, fresh_j])
+        tested = self._link(costmap, cross_i, cross_j)
+        tested += self._link(costmap, fresh_i, fresh_j, fresh=True)
+        return GraphUpdateStats(len(keys), len(removed), len(new_ids), tested)
 
     def _boxes_per_tile(self, cells: IntArray) -> list[CellBox]:
         """The bounding box of the changed cells within each tile."""
@@ -279,34 +308,38 @@ class VisibilityGraph:
             )
         return boxes
 
-    def _old_pairs_crossing(self, boxes: list[CellBox], old: IntArray) -> tuple[IntArray, IntArray]:
-        """Pairs of surviving nodes within range whose segment may touch a cell of any of ``boxes``."""
-        empty = (np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64))
-        if len(old) < 2 or not boxes:
-            return empty
+    def _crossing(self, boxes: list[CellBox]) -> tuple[IntArray, IntArray]:
+        """The candidate pairs whose segment may touch a cell of any of ``boxes``."""
+        i, j = self._cand_i, self._cand_j
+        if len(i) == 0 or not boxes:
+            return i[:0], j[:0]
         # Boxes grown by one cell: a segment touching a cell of the box meets the grown box.
         lo = np.array([[b.r0 - 1.0, b.c0 - 1.0] for b in boxes])
         hi = np.array([[b.r1 + 1.0, b.c1 + 1.0] for b in boxes])
-        p = self.pos[old]
-        near_any = np.zeros(len(old), dtype=bool)
-        for k in range(len(boxes)):
-            gap = np.maximum(np.maximum(lo[k] - p, p - hi[k]), 0.0)
-            near_any |= np.hypot(gap[:, 0], gap[:, 1]) <= self.max_edge_cells + _RANGE_SLACK
-        near = old[near_any]
-        if len(near) < 2:
-            return empty
-        pairs = cKDTree(self.pos[near]).query_pairs(self.max_edge_cells + _RANGE_SLACK, output_type="ndarray")
-        if len(pairs) == 0:
-            return empty
-        i, j = near[pairs[:, 0]], near[pairs[:, 1]]
         pi, pj = self.pos[i], self.pos[j]
-        hit = _segments_touch_box(pi, pj, lo.min(axis=0), hi.max(axis=0))
-        i, j, pi, pj = i[hit], j[hit], pi[hit], pj[hit]
+        seg_lo, seg_hi = np.minimum(pi, pj), np.maximum(pi, pj)
+        # Cheap first: segments whose bounding box misses every box's.
+        overlap = np.zeros(len(i), dtype=bool)
+        for k in range(len(boxes)):
+            overlap |= (seg_lo <= hi[k]).all(axis=1) & (seg_hi >= lo[k]).all(axis=1)
+        i, j, pi, pj = i[overlap], j[overlap], pi[overlap], pj[overlap]
         touch = np.zeros(len(i), dtype=bool)
         for k in range(len(boxes)):
             rest = np.flatnonzero(~touch)
             touch[rest] = _segments_touch_box(pi[rest], pj[rest], lo[k], hi[k])
         return i[touch], j[touch]
+
+    def _candidates(self, i: IntArray, j: IntArray) -> tuple[IntArray, IntArray]:
+        """The pairs in range and tangent at both ends (both tests depend on the two nodes only)."""
+        if len(i) == 0:
+            return i, j
+        # Exact range test (integer offsets between cell centres), so that a pair at exactly the
+        # limit is decided the same way by a full build and an update.
+        d = self.pos[j] - self.pos[i]
+        in_range = d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1] <= self.max_edge_cells * self.max_edge_cells
+        i, j = i[in_range], j[in_range]
+        keep = self.tangent_at(i, self.pos[j]) & self.tangent_at(j, self.pos[i])
+        return i[keep], j[keep]
 
     def _link(
         self,
@@ -314,30 +347,17 @@ class VisibilityGraph:
         i: IntArray,
         j: IntArray,
         fresh: bool = False,
-        may_exist: npt.NDArray[np.bool_] | None = None,
     ) -> int:
-        """(Re)compute the edge of every pair ``(i[k], j[k])``; returns the number of LoS tests.
+        """(Re)compute the edge of every candidate pair ``(i[k], j[k])``; the number of LoS tests.
 
-        ``fresh`` (full build) means no pair has an edge yet, so nothing needs dropping;
-        ``may_exist`` marks the pairs that may already have one (default: all unless fresh).
+        ``fresh`` means no pair has an edge yet (new nodes, or a full build), so nothing needs
+        dropping.
         """
-        if may_exist is None:
-            may_exist = np.full(len(i), not fresh)
-        if len(i) == 0:
-            return 0
-        # The range test is done here, exactly (integer offsets between cell centres), so that a
-        # pair at exactly the limit is decided the same way by a full build and an update.
-        d = self.pos[j] - self.pos[i]
-        in_range = d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1] <= self.max_edge_cells * self.max_edge_cells
-        # Range and tangency depend on the two nodes only, so a pair failing them never had an edge.
-        i, j, may_exist = i[in_range], j[in_range], may_exist[in_range]
-        keep = self.tangent_at(i, self.pos[j], outline=True) & self.tangent_at(j, self.pos[i], outline=True)
-        i, j, may_exist = i[keep], j[keep], may_exist[keep]
         if len(i) == 0:
             return 0
         counts = costmap.checker.counts(self.pos[i], self.pos[j])
         visible = ~counts.blocked
-        stale = ~visible & may_exist
+        stale = np.flatnonzero(~visible) if not fresh else np.zeros(0, dtype=np.int64)
         for a, b in zip(i[stale].tolist(), j[stale].tolist(), strict=True):
             if b in self.attempt_adj[a] or b in self.known_adj[a]:
                 self._drop_edge(a, b)
@@ -426,11 +446,11 @@ class VisibilityGraph:
         """Extract the nodes of one tile; their ids."""
         return self._insert(key, self._extract(costmap, key), [])
 
-    def _replace_tile(self, costmap: Costmap, key: tuple[int, int]) -> tuple[int, IntArray]:
+    def _replace_tile(self, costmap: Costmap, key: tuple[int, int]) -> tuple[list[int], IntArray]:
         """Re-extract a tile, keeping the nodes that came out identical (with their edges).
 
         Returns:
-            The number of nodes dropped and the ids of the nodes created.
+            The ids of the nodes dropped and of the nodes created (a dropped id may be reused).
         """
         found = self._extract(costmap, key)
         old = {self.node_signature(nid): nid for nid in self._tiles.pop(key, [])}
@@ -441,8 +461,9 @@ class VisibilityGraph:
                 kept.append(nid)
             else:
                 fresh_rows.append(row)
-        self._drop_nodes(list(old.values()))
-        return len(old), self._insert(key, _take(found, fresh_rows), kept)
+        gone = list(old.values())
+        self._drop_nodes(gone)
+        return gone, self._insert(key, _take(found, fresh_rows), kept)
 
     def node_signature(self, nid: int) -> tuple[float, ...]:
         """What identifies node ``nid`` independently of its id: position, corner and flags."""
