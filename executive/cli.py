@@ -14,7 +14,8 @@ from pathlib import Path
 
 from executive.api import add_mission_command
 from executive.episodes import run_episode
-from executive.methods import METHODS
+from executive.methods import METHODS, get_method
+from executive.reasoners.backends import KINDS as REASONER_KINDS
 from executive.replay import add_replay_command
 from executive.ros.cli import add_ros_commands
 from executive.runner import VIZ_MODES, SimRunConfig, SimRunOutput, run_in_simulation
@@ -37,7 +38,12 @@ def _add_run(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
         choices=list(METHODS),
         help="default: vlnav with an instruction, else frontier",
     )
-    run.add_argument("--reasoner", default="embedded", choices=["embedded"])
+    run.add_argument(
+        "--reasoner",
+        default="embedded",
+        choices=list(REASONER_KINDS),
+        help="task-planner backend; openai/llamacpp read their options from VLNAV_* variables",
+    )
     run.add_argument("--viz", default="terminal", choices=list(VIZ_MODES))
     run.add_argument("--seed", type=int, default=0)
     run.add_argument("--time-limit", type=float, default=600.0, help="mission deadline, simulated seconds")
@@ -55,6 +61,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
         instruction=args.instruction.strip(),
         targets=targets,
         success_radius_m=args.success_radius,
+        reasoner=args.reasoner,
         method=args.method or ("vlnav" if args.instruction.strip() else "frontier"),
         robot=args.robot,
         seed=args.seed,
@@ -105,6 +112,36 @@ def _mission_summary(output: SimRunOutput) -> str:
     return "\n".join(lines)
 
 
+def _add_plan(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+    plan = sub.add_parser("plan", help="print the task planner's first plan for an instruction")
+    plan.add_argument("--instruction", required=True)
+    plan.add_argument("--reasoner", default="embedded", choices=list(REASONER_KINDS))
+    plan.add_argument("--method", default="vlnav", choices=list(METHODS), help="vlfm/frontier: literal nouns")
+    plan.add_argument("--json", action="store_true", help="print the plan as JSON (the plan model's schema)")
+
+
+def _cmd_plan(args: argparse.Namespace) -> int:
+    from executive.plan import MemorySummary
+    from executive.planner import TaskPlanner
+    from executive.reasoners.backends import make_reasoner
+    from executive.reasoners.literal import LiteralReasoner
+
+    if get_method(args.method).literal_targets:
+        literal = LiteralReasoner()
+        planner = TaskPlanner(literal, fallback=literal)
+    else:
+        planner = TaskPlanner(make_reasoner(args.reasoner))
+    plan = planner.first_plan(args.instruction, MemorySummary())
+    if args.json:
+        print(plan.model_dump_json(indent=2))
+    else:
+        for target in plan.targets:
+            print(f"target {target.name!r} ({target.need}): prompts {', '.join(target.prompts)}")
+        for subtask in plan.subtasks:
+            print(f"subtask {subtask.model_dump(mode='json')}")
+    return 0
+
+
 def _add_tree(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     tree = sub.add_parser("tree", help="draw the compiled mission tree")
     tree.add_argument("--instruction", default="", help="the instruction (exploration tree if empty)")
@@ -128,6 +165,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("-v", "--verbose", action="store_true", help="debug logging")
     sub = parser.add_subparsers(dest="command", required=True)
     _add_run(sub)
+    _add_plan(sub)
     _add_tree(sub)
     COMMANDS["bench"] = add_bench_command(sub, run_episode=run_episode)
     COMMANDS.update(add_ros_commands(sub))
@@ -136,7 +174,11 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
-COMMANDS: dict[str, Callable[[argparse.Namespace], int]] = {"run": _cmd_run, "tree": _cmd_tree}
+COMMANDS: dict[str, Callable[[argparse.Namespace], int]] = {
+    "run": _cmd_run,
+    "plan": _cmd_plan,
+    "tree": _cmd_tree,
+}
 
 
 def main(argv: Sequence[str] | None = None) -> int:
