@@ -155,10 +155,19 @@ class LlamaCppReasoner(ChatReasoner):
         super().__init__(transport, self.model_path.stem, timeout_s, chat)
 
     def close(self) -> None:
-        """Free the model (later calls fail with ``ReasonerError``)."""
+        """Free the model (later calls fail with ``ReasonerError``).
+
+        The server is destroyed on a daemon thread: llama.cpp's destructor waits for any
+        generation still running (one abandoned at its deadline), and a mission shutting down
+        must not wait for that.
+        """
         with self._close_lock:
-            self._server = None
+            server, self._server = self._server, None
             self.transport = _ClosedTransport(self.transport.endpoint)
+        if server is not None:
+            holder = [server]
+            del server
+            threading.Thread(target=holder.clear, name="llamacpp-close", daemon=True).start()
 
 
 class _ClosedTransport:
