@@ -48,7 +48,20 @@ def test_drive_at_a_wall_stays_on_its_side() -> None:
         assert robot.pose.x == pytest.approx(limit, abs=SimRobot.MAX_SUBSTEP_M)
         assert robot.blocked_steps > 100
         assert robot.is_following  # it never arrives; the tree's ProgressMonitor decides
-        assert robot.odometer_m == pytest.approx(robot.pose.x - 3.0, abs=1e-6)
+        # Head-on, sliding finds no way past: the odometer is what it drove, all but ~0.1 m of it in x.
+        driven = sum(np.hypot(b.x - a.x, b.y - a.y) for a, b in zip(poses, poses[1:], strict=False))
+        assert robot.odometer_m == pytest.approx(driven + (poses[0].x - 3.0), abs=0.02)
+        assert robot.odometer_m == pytest.approx(robot.pose.x - 3.0, abs=0.1)
+
+
+def test_a_blocked_robot_slides_along_a_wall_it_meets_at_an_angle() -> None:
+    wall = Wall(5.0, 0.0, 5.0, 8.0, thickness=0.05)
+    with SimWorld(room(wall)) as world:
+        robot = SimRobot(world, ROVER, Pose2D(3.0, 2.0, 0.6))
+        robot.follow_path(np.array([[3.0, 2.0], [7.0, 4.8]]))  # ends behind the wall, 30 deg off its normal
+        poses = run(robot, 6.0)
+        assert max(p.x for p in poses) <= 5.0 - 0.025 - ROVER.radius_m + 1e-9  # never through
+        assert robot.pose.y > 3.0  # it slid up along the wall instead of sticking where it hit
 
 
 def test_one_long_step_does_not_tunnel() -> None:
