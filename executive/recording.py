@@ -2,14 +2,17 @@
 ``tick`` and ``sim_time`` timelines, saved headless to ``recording.rrd``.
 
 Entity paths are fixed: ``world/map`` (the occupancy grid as an image, north up),
-``world/robot``, ``world/path``, ``world/goal``, ``world/frontiers`` (2-D, in map-image pixels so
-they overlay the map), ``camera/<name>/rgb``, ``tree/graph`` (nodes coloured by status) and
-``tree/status`` (the tree as text).
+``world/robot``, ``world/path``, ``world/goal``, ``world/frontiers``, ``world/instances`` (instance
+points with their confidence), ``world/scene_graph`` (nodes coloured by status, edges) — 2-D, in
+map-image pixels so they overlay the map — ``camera/<name>/rgb``, ``tree/graph`` (nodes coloured by
+status), ``tree/status`` (the tree as text), ``events`` and ``reasoner`` (plans and verifications
+as text logs).
 """
 
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import cv2
 import numpy as np
@@ -22,6 +25,7 @@ from memory.occupancy import OCCUPIED, UNKNOWN, OccupancyGrid
 from trees.context import Goal, MissionContext
 from trees.display import tree_layout, tree_text
 from trees.keys import peek
+from trees.semantic import SemanticMemory
 
 STATUS_COLORS: dict[Status, tuple[int, int, int]] = {
     Status.SUCCESS: (40, 180, 70),
@@ -98,8 +102,41 @@ class RerunRecorder:
                 rr.LineStrips2D([to_map_pixels(grid, self._trajectory)], colors=[(30, 90, 230)]),
             )
         self._log_blackboard(ctx, grid)
+        if ctx.semantic is not None and tick % 5 == 1:
+            self._log_semantic(ctx.semantic, grid)
         self._log_cameras(ctx)
         self._log_tree(root)
+
+    def note(self, t: float, event: str, /, **data: Any) -> None:
+        """Log a mission event on ``events`` (plans and verifications also on ``reasoner``)."""
+        self.rec.set_time("sim_time", duration=t)
+        brief = ", ".join(f"{k}={v}" for k, v in data.items())
+        self.rec.log("events", rr.TextLog(f"{event}: {brief}"[:2000]))
+        if event in ("plan", "verified", "planner_failed", "planner_timeout"):
+            self.rec.log("reasoner", rr.TextLog(f"{event}: {brief}"[:4000]))
+
+    def _log_semantic(self, semantic: SemanticMemory, grid: OccupancyGrid) -> None:
+        """Instance points with their confidence, and the scene graph coloured by status."""
+        active = semantic.instances.active()
+        if active:
+            xy = [p.xy for p in active]
+            labels = [f"{p.label} {p.confidence:.2f}" for p in active]
+            self.rec.log(
+                "world/instances",
+                rr.Points2D(to_map_pixels(grid, xy), radii=3.0, colors=[(0, 180, 255)], labels=labels),
+            )
+        else:
+            self.rec.log("world/instances", rr.Clear(recursive=False))
+        drawing = semantic.graph.drawing()
+        if len(drawing.node_ids):
+            px = to_map_pixels(grid, drawing.positions[:, :2])
+            self.rec.log(
+                "world/scene_graph/nodes",
+                rr.Points2D(px, radii=3.5, colors=drawing.colors, labels=list(drawing.labels)),
+            )
+            if len(drawing.edges):
+                strips = [[px[a], px[b]] for a, b in drawing.edges]
+                self.rec.log("world/scene_graph/edges", rr.LineStrips2D(strips, colors=[(120, 120, 120)]))
 
     def _log_blackboard(self, ctx: MissionContext, grid: OccupancyGrid) -> None:
         keys = ctx.keys

@@ -218,13 +218,17 @@ def run_in_simulation(config: SimRunConfig, hooks: RunHooks | None = None) -> Si
                 title += f" · “{config.instruction}”"
             view = TerminalView(title)
             observers.append(view)
+        recorder: RerunRecorder | None = None
         if config.viz in ("terminal", "rerun"):
-            observers.append(RerunRecorder(folder.recording_path))
+            recorder = RerunRecorder(folder.recording_path)
+            observers.append(recorder)
 
         def emit(event: str, /, **data: Any) -> None:
             folder.event(sim.clock.now(), event, **data)
             if view is not None:
                 view.note(sim.clock.now(), event, **data)
+            if recorder is not None:
+                recorder.note(sim.clock.now(), event, **data)
             for listener in hooks.listeners:
                 try:
                     listener(sim.clock.now(), event, data)
