@@ -47,6 +47,7 @@ from executive.planner import TaskPlanner
 from executive.reasoners.protocol import Candidate
 from memory.scene_graph import ObjectNode
 from skills.verification import CandidateView, TargetLike
+from trees.actions.hold_position import HoldPosition
 from trees.actions.select_frontier_goal import FrontierPolicy
 from trees.actions.verify_target import VerifyTargetParams
 from trees.context import MissionContext
@@ -72,6 +73,9 @@ class ControllerParams:
         wait_timeout_s: wall seconds to wait for a late answer before the call counts as failed.
         max_replans: a mission that replans more often is stuck in a loop and fails
             (``reasoner_failure``) rather than spinning until its deadline.
+        exhausted_holds: when exploration is exhausted with targets missing, hold still this many
+            times (``hold_s`` each, so every camera looks around) before the mission fails.
+        hold_s: one such hold, mission seconds.
         target_budgets_s: per-target time budgets, ``(name, seconds)`` pairs: a plan target whose
             name or one of whose prompts is ``name`` (case- and space-insensitive) and that is not
             reported ``seconds`` of mission time after the start is given up (module docstring).
@@ -80,6 +84,8 @@ class ControllerParams:
     sim_latency_s: float | None = 1.0
     wait_timeout_s: float = 120.0
     max_replans: int = 200
+    exhausted_holds: int = 2
+    hold_s: float = 3.0
     target_budgets_s: tuple[tuple[str, float], ...] = ()
 
 
@@ -149,6 +155,7 @@ class PlanController:
         self._pending_kind = ""
         self._pending_t = 0.0
         self._explore_failed = False
+        self._exhausted_holds = 0
         self.given_up: dict[str, float] = {}
         """Given-up target name -> mission seconds after the start when it was given up."""
         self.unmatched_budgets: list[str] = []
@@ -299,9 +306,15 @@ class PlanController:
             return MissionVerdict(MissionOutcome.FAILED, None)
         first = subtasks[0]
         if self._explore_failed and isinstance(first, ExploreTask):
-            # Exploration is exhausted and the plan has nothing else: there is nowhere left to look.
-            self.ctx.emit("exploration_exhausted", targets=first.for_targets)
-            return MissionVerdict(MissionOutcome.FAILED, None)
+            if self._exhausted_holds >= self.params.exhausted_holds:
+                # Exploration is exhausted and the plan has nothing else: nowhere left to look.
+                self.ctx.emit("exploration_exhausted", targets=first.for_targets)
+                return MissionVerdict(MissionOutcome.FAILED, None)
+            # The map is done (the LiDAR sees far): hold so every camera has had a look — their
+            # detections become instance points to approach — before giving up.
+            self._exhausted_holds += 1
+            self._install(HoldPosition(self.ctx, self.params.hold_s, name="LookAround"), first)
+            return None
         self._write(self.ctx.keys.prompts, list(dict.fromkeys(p for t in outstanding for p in t.prompts)))
         self._install(self._compile(first, plan), first)
         return None

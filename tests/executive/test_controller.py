@@ -301,7 +301,10 @@ def test_a_failing_planner_fails_the_mission_as_reasoner_failure(make_ctx, answe
 
 
 def test_exhausted_exploration_and_nothing_else_to_do_fails(make_ctx) -> None:
-    mission = Mission(make_ctx, ScriptedReasoner(decompose=[EXPLORE], replan=[EXPLORE]), frontiers=False)
+    params = ControllerParams(sim_latency_s=1.0, exhausted_holds=0)
+    mission = Mission(
+        make_ctx, ScriptedReasoner(decompose=[EXPLORE], replan=[EXPLORE]), params=params, frontiers=False
+    )
     verdict = mission.run(max_ticks=20)
     assert verdict is not None and verdict.outcome == MissionOutcome.FAILED and verdict.failure_cause is None
     [(_, ended)] = mission.named("subtask_ended")
@@ -444,3 +447,15 @@ def test_planner_verifier_passes_clamped_candidates_and_needs_a_plan_target(make
     assert candidate.image_path == "/tmp/obj_1.png" and candidate.caption == "navy umbrella"
     with pytest.raises(TypeError, match="plan targets"):
         verifier(TargetQuery("umbrella"), [view])
+
+
+def test_exhausted_exploration_first_holds_so_the_cameras_can_look(make_ctx) -> None:
+    params = ControllerParams(sim_latency_s=1.0, exhausted_holds=1, hold_s=2.0)
+    mission = Mission(
+        make_ctx, ScriptedReasoner(decompose=[EXPLORE], replan=[EXPLORE] * 4), params=params, frontiers=False
+    )
+    verdict = mission.run(max_ticks=80)
+    assert verdict is not None and verdict.outcome == MissionOutcome.FAILED
+    swaps = [data["new"] for _, data in mission.named("subtree_swapped")]
+    assert "LookAround" in swaps
+    assert len(mission.named("exploration_exhausted")) == 1
