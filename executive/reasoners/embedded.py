@@ -60,6 +60,12 @@ class EmbeddedReasonerParams:
         retrieval_max: at most this many names are retrieved for one unknown concept (count).
         verify_threshold: ``verify`` accepts its best candidate only at or above this score (0..1).
         max_prompts: detector prompts per target (count).
+        description_threshold: an unknown noun with a description ("the aid he walks with") is
+            replaced by the vocabulary object whose name or use is at least this similar to it.
+        outside_context_margin: a "something ..." request takes an object outside the active
+            context when that object fits the request better by more than this, and at least
+            ``outside_context_threshold``.
+        outside_context_threshold: see ``outside_context_margin``.
     """
 
     context_threshold: float = 0.55
@@ -73,6 +79,9 @@ class EmbeddedReasonerParams:
     retrieval_max: int = 2
     verify_threshold: float = 0.45
     max_prompts: int = 3
+    description_threshold: float = 0.45
+    outside_context_margin: float = 0.10
+    outside_context_threshold: float = 0.50
 
 
 @dataclass(frozen=True)
@@ -149,6 +158,9 @@ class EmbeddedReasoner:
                 self._surface_rows.append(index)
         self._surface_bank = self.embedder.embed_bank(surfaces)
         self._room_bank = self.embedder.embed_bank([room.description for room in self.knowledge.rooms])
+        used = [name for name in vocabulary.names if name in self.knowledge.uses]
+        self._use_bank = self.embedder.embed_bank([self.knowledge.description(name) for name in used])
+        self._use_index = np.asarray([vocabulary.names.index(name) for name in used], dtype=int)
         self._context_index = np.asarray(self._context_rows)
         self._surface_index = np.asarray(self._surface_rows)
         self._name_index = {name: index for index, name in enumerate(vocabulary.names)}
@@ -230,20 +242,52 @@ class EmbeddedReasoner:
         purpose = purpose or (parsed.purposes[0] if parsed.purposes else "")
         # A template turns the purpose into an object description MiniLM can compare with names.
         purpose_texts = [f"an object used {purpose}"] if purpose else []
-        vectors = self.embedder.embed(clauses + unknown + purpose_texts)
+        # Each described item ("something cosy for his feet", "the aid he walks with") and each
+        # stated goal ("to tighten a bolt") is embedded on its own, to choose objects by use.
+        described = [item for item in parsed.items if _has_description(item)]
+        goals = _goals(parsed)
+        extra = [item.description for item in described] + [f"an object used {goal}" for goal in goals]
+        vectors = self.embedder.embed(clauses + unknown + purpose_texts + extra)
         clause_vectors = vectors[: len(clauses)]
         head_vectors = vectors[len(clauses) : len(clauses) + len(unknown)]
-        purpose_vectors = vectors[len(clauses) + len(unknown) :]
+        purpose_vectors = vectors[
+            len(clauses) + len(unknown) : len(clauses) + len(unknown) + len(purpose_texts)
+        ]
+        extra_vectors = vectors[len(vectors) - len(extra) :] if extra else vectors[:0]
+        item_vectors = {id(item): extra_vectors[index] for index, item in enumerate(described)}
+        goal_vectors = extra_vectors[len(described) :]
         name_scores = self._name_scores(
             np.vstack([clause_vectors, _mean_row(clause_vectors), purpose_vectors])
         )
         grounding = Grounding(contexts=self._match_contexts(parsed, clause_vectors))
         active = self._active_contexts(grounding.contexts, name_scores, parsed)
         heads = dict(zip(unknown, head_vectors, strict=True))
+        singles = [item for item in parsed.items if item.indefinite and item.single and not item.wear]
+        consumed: set[int] = set()
+        evoked: list[ContextMatch] = []
         for item in parsed.items:
-            if not item.indefinite and not self._is_event(item):
-                self._ground_item(item, heads.get(item.head), active, parsed, grounding)
-        indefinite = [item for item in parsed.items if item.indefinite]
+            if item.indefinite or self._is_event(item):
+                continue
+            category = self._category_context(item.head)
+            if category is not None:
+                # "check the garage for tools: something to knock a nail in": the purposes choose.
+                queries = [item_vectors[id(request)] for request in singles if id(request) in item_vectors]
+                queries = queries or list(goal_vectors)
+                if queries:
+                    self._choose_in_category(item, category, queries, parsed, grounding)
+                    consumed |= {id(request) for request in singles}
+                    continue
+            self._ground_item(
+                item, heads.get(item.head), item_vectors.get(id(item)), active, evoked, parsed, grounding
+            )
+        gist = _mean_row(clause_vectors)[0]
+        for request in singles:
+            if id(request) not in consumed and id(request) in item_vectors:
+                # The whole instruction says what "it" is ("the wine bottle ... something to open it").
+                query = _mean_row(np.vstack([item_vectors[id(request)], gist]))[0]
+                self._ground_single(request, query, active, parsed, grounding)
+                consumed.add(id(request))
+        indefinite = [item for item in parsed.items if item.indefinite and id(item) not in consumed]
         if indefinite or not grounding.targets:
             single = bool(indefinite) and all(item.single and not item.wear for item in indefinite)
             wear = any(item.wear for item in indefinite)
@@ -253,6 +297,87 @@ class EmbeddedReasoner:
             else:
                 self._ground_unknown_concept(parsed, name_scores, single, grounding)
         return grounding
+
+    def _use_scores(self, query: Vectors) -> npt.NDArray[np.float64]:
+        """Per vocabulary name: the best cosine of ``query`` (a unit vector) to its surfaces or its use."""
+        scores = self._name_scores(query[None, :])
+        if len(self._use_index):
+            uses = cosine(query[None, :], self._use_bank)[0]
+            np.maximum.at(scores, self._use_index, uses.astype(np.float64))
+        return scores
+
+    def _choose_in_category(
+        self,
+        item: ItemRequest,
+        category: Context,
+        queries: list[Vectors],
+        parsed: ParsedInstruction,
+        grounding: Grounding,
+    ) -> None:
+        """One object of the category (its context's objects and its vocabulary section) per purpose."""
+        vocabulary = self.knowledge.vocabulary
+        members = [obj.name for obj in category.objects]
+        for word in item.head.split()[-1:]:
+            members += list(vocabulary.in_section(word))
+        members = [name for name in dict.fromkeys(members) if not self._is_incidental(name, parsed)]
+        by_name = {obj.name: obj for obj in category.objects}
+        rows = [self._name_index[name] for name in members]
+        for query in queries:
+            scores = self._use_scores(query)[rows]
+            name = members[int(np.argmax(scores))]
+            obj = by_name.get(name)
+            target = (
+                self._target(obj, category, item.attributes, 1)
+                if obj is not None
+                else self._plain_target(name, item.attributes, 1, need=category.name)
+            )
+            grounding.add(
+                target,
+                parsed.room_hint or category.room_hint,
+                f"{item.head!r} -> {name} ({category.name}, purpose match {float(np.max(scores)):.2f})",
+            )
+
+    def _ground_single(
+        self,
+        item: ItemRequest,
+        query: Vectors,
+        active: list[ContextMatch],
+        parsed: ParsedInstruction,
+        grounding: Grounding,
+    ) -> None:
+        """A "something to X" request: the object whose name or use fits X best (active context first)."""
+        scores = self._without_incidental(self._use_scores(query), parsed)
+        for target in grounding.targets:
+            if target.name in self._name_index:
+                scores[self._name_index[target.name]] = -1.0
+        best = int(np.argmax(scores))
+        if active:
+            context = active[0].context
+            options = [obj for obj in context.objects if scores[self._name_index[obj.name]] > -1.0]
+            if options:
+                obj = max(options, key=lambda option: float(scores[self._name_index[option.name]]))
+                inside = float(scores[self._name_index[obj.name]])
+                outside = float(scores[best])
+                if (
+                    outside <= inside + self.params.outside_context_margin
+                    or outside < self.params.outside_context_threshold
+                ):
+                    grounding.add(
+                        self._target(obj, context, (), item.count),
+                        parsed.room_hint or context.room_hint,
+                        f"{item.description!r} -> {obj.name} ({context.name}, {inside:.2f})",
+                    )
+                    return
+        name = self.knowledge.vocabulary.names[best]
+        grounding.add(
+            self._plain_target(name, (), item.count, need="inferred"),
+            parsed.room_hint,
+            f"{item.description!r} -> {name} (use match {float(scores[best]):.2f})",
+        )
+
+    def _is_incidental(self, name: str, parsed: ParsedInstruction) -> bool:
+        heads = {mentioned.split()[-1] for mentioned in parsed.incidental}
+        return name in parsed.incidental or name.split()[-1] in heads
 
     def _name_scores(self, query_vectors: Vectors) -> npt.NDArray[np.float64]:
         """Per vocabulary name: best cosine of any of its surfaces to any query."""
@@ -312,7 +437,9 @@ class EmbeddedReasoner:
         self,
         item: ItemRequest,
         head_vector: Vectors | None,
+        description_vector: Vectors | None,
         active: list[ContextMatch],
+        evoked: list[ContextMatch],
         parsed: ParsedInstruction,
         grounding: Grounding,
     ) -> None:
@@ -325,26 +452,71 @@ class EmbeddedReasoner:
                     f"{item.head!r} -> {obj.name} ({category.name})",
                 )
             return
-        name = item.name or self._synonym(head_vector) or item.head
+        name = item.name or self._synonym(head_vector)
+        attributes = item.attributes
+        if name is None and len(item.head.split()) > 1 and self._refines(item.head.split()[-1]):
+            # "a formal outfit": the head noun is the last word, the rest describes it.
+            *modifiers, last = item.head.split()
+            name, attributes = last, tuple(dict.fromkeys([*attributes, *modifiers]))
+        if name is None and description_vector is not None:
+            name = self._described_object(description_vector, parsed)
+        name = name or item.head
         # A generic noun is itself evidence for a context that refines it ("coat" + showers ->
         # rain), so refinement also considers contexts that are merely similar enough.
         similar = [
             m for m in grounding.contexts if m not in active and m.score >= self.params.weak_context_threshold
         ]
-        refined = self._refine(name, active + similar)
+        refined = self._refine(name, active + evoked + similar)
+        if refined is None and description_vector is not None and _has_relative_clause(item):
+            refined = self._refine_by_description(name, description_vector)
+            if refined is not None:
+                # "a jacket that will keep her dry" evokes rain for the footwear that follows.
+                evoked.append(next(m for m in grounding.contexts if m.context is refined[1]))
         if refined is not None:
             obj, context = refined
             grounding.add(
-                self._target(obj, context, item.attributes, item.count),
+                self._target(obj, context, attributes, item.count),
                 parsed.room_hint,
                 f"{item.head!r} + {context.name} -> {obj.name}",
             )
             return
         grounding.add(
-            self._plain_target(name, item.attributes, item.count),
+            self._plain_target(name, attributes, item.count),
             parsed.room_hint,
-            f"requested {name}" + (f" ({' '.join(item.attributes)})" if item.attributes else ""),
+            f"requested {name}" + (f" ({' '.join(attributes)})" if attributes else ""),
         )
+
+    def _refines(self, noun: str) -> bool:
+        """True when some context object refines the generic ``noun`` ("outfit", "jacket")."""
+        key = key_of([noun])
+        return any(
+            key_of(generic.split()) == key
+            for context in self.knowledge.contexts
+            for obj in context.objects
+            for generic in obj.is_a
+        )
+
+    def _described_object(self, query: Vectors, parsed: ParsedInstruction) -> str | None:
+        """The vocabulary object an unknown noun's description names ("the aid he walks with"), if any."""
+        scores = self._without_incidental(self._use_scores(query), parsed)
+        best = int(np.argmax(scores))
+        if float(scores[best]) < self.params.description_threshold:
+            return None
+        return self.knowledge.vocabulary.names[best]
+
+    def _refine_by_description(self, name: str, query: Vectors) -> tuple[ContextObject, Context] | None:
+        """Among every context's refinements of ``name``, the one whose use fits the description best."""
+        key = key_of(tokenize(name))
+        options = [
+            (obj, context)
+            for context in self.knowledge.contexts
+            for obj in context.objects
+            if obj.name != name and any(key_of(generic.split()) == key for generic in obj.is_a)
+        ]
+        if not options:
+            return None
+        scores = self._use_scores(query)
+        return max(options, key=lambda option: float(scores[self._name_index[option[0].name]]))
 
     def _ground_context(
         self,
@@ -515,6 +687,43 @@ class EmbeddedReasoner:
             penalty = max(0.0, closest_look_alike - float(np.max(prompts @ caption)))
         score = 0.5 * caption_match + 0.25 * label_match + 0.25 * attribute_share - penalty
         return float(np.clip(score, 0.0, 1.0))
+
+
+def _has_description(item: ItemRequest) -> bool:
+    """True when an item says more than its head noun: a purpose, a relative clause, a quality."""
+    if item.indefinite:
+        return item.single and not item.wear and bool(item.description)
+    return bool(item.description) and len(item.description.split()) > len(item.head.split())
+
+
+_RELATIVE = frozenset({"that", "which", "who", "he", "she", "i", "we", "they", "you"})
+
+
+def _has_relative_clause(item: ItemRequest) -> bool:
+    """True for "a jacket that will keep her dry", "the shoes he wears": the clause qualifies the noun."""
+    words = item.description.split()
+    head = item.head.split()
+    for index in range(len(words) - len(head) + 1):
+        if words[index : index + len(head)] == head:
+            tail = words[index + len(head) :]
+            return bool(tail) and tail[0] in _RELATIVE
+    return False
+
+
+_GOAL_BREAK = (" and then ", " then ", " and to ", " so ")
+
+
+def _goals(parsed: ParsedInstruction) -> list[str]:
+    """The separate goals the clauses state ("to bore a hole in the wall", "to tighten a bolt")."""
+    goals: list[str] = []
+    for purpose in parsed.purposes:
+        if not purpose.startswith("to "):
+            continue  # "for tools" names a thing, not a goal
+        parts = [purpose]
+        for marker in _GOAL_BREAK:
+            parts = [piece for part in parts for piece in part.split(marker)]
+        goals += [part if part.startswith("to ") else f"to {part}" for part in parts if part.strip()]
+    return goals
 
 
 def _mean_row(vectors: Vectors) -> Vectors:

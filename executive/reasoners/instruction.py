@@ -18,7 +18,7 @@ from executive.reasoners.knowledge import Mention, Vocabulary
 from executive.reasoners.text import parse_count
 
 _WORD = re.compile(r"[A-Za-z0-9]+(?:['\-][A-Za-z0-9]+)*|,")
-_CLAUSE_BREAK = re.compile(r"[.!?;:\n]+")
+_CLAUSE_BREAK = re.compile(r"([.!?;:\n]+)")
 
 # (tokens, strictness): 0 anywhere; 1 not after a determiner ("the need"); 2 only where an
 # imperative can start ("weather report indicates" is no request).
@@ -121,6 +121,9 @@ _CUT = frozenset(
         "here", "please", "today", "tonight", "now", "first", "too", "wearing", "is", "are", "was",
         "were", "and", "or", "then", "as", "than", "like", "up", "down", "off", "out", "this",
         "tomorrow", "soon", "asap", "immediately",
+        # A subject pronoun after a noun opens a relative clause: "the aid he walks with".
+        "he", "she", "i", "we", "they", "i'm", "i'd", "i've", "i'll", "he's", "she's", "we're",
+        "they're",
     }
 )  # fmt: skip
 _SEPARATORS = frozenset({",", "and", "or", "plus", "then"})
@@ -151,6 +154,9 @@ class ItemRequest:
         wear: True when the item is to be worn ("something to wear", "get him dressed").
         purpose: what an indefinite item is for (``"to measure the perimeter of a pipe"``,
             ``"for sunburn"``), ``""`` if not said.
+        description: the item's own words without articles, relative clause included
+            (``"aid he walks with"``, ``"something cosy for his feet"``, ``"jacket that will
+            keep her dry"``): what the grounding embeds to choose among objects.
     """
 
     text: str
@@ -162,6 +168,7 @@ class ItemRequest:
     single: bool = False
     wear: bool = False
     purpose: str = ""
+    description: str = ""
 
 
 @dataclass(frozen=True)
@@ -218,7 +225,7 @@ class InstructionParser:
         Raises:
             ValueError: the instruction has no words.
         """
-        clauses = [clause.strip() for clause in _CLAUSE_BREAK.split(instruction) if clause.strip()]
+        clauses, elaborations = _clauses(instruction)
         if not clauses or not any(_WORD.search(clause) for clause in clauses):
             raise ValueError("empty instruction")
         all_tokens: list[str] = []
@@ -227,7 +234,8 @@ class InstructionParser:
         requested_spans: list[tuple[int, int]] = []
         room_hint: str | None = None
         purposes: list[str] = []
-        for clause in clauses:
+        previous: list[tuple[ItemRequest, tuple[int, int]]] = []
+        for number, clause in enumerate(clauses):
             tokens, raw = _words(clause)
             purpose = purpose_phrase(tokens)
             if purpose:
@@ -236,7 +244,15 @@ class InstructionParser:
             mentions = self.vocabulary.mentions(tokens)
             clause_room = self._room_hint(tokens, mentions)
             room_hint = room_hint or clause_room
-            for item, span in self._clause_items(tokens, raw, mentions):
+            found = self._clause_items(tokens, raw, mentions)
+            if not found and number in elaborations and _is_state_request(previous):
+                # "Get Maria ready: an umbrella, a jacket and boots": the list says what "ready" means.
+                found = self._list_items(tokens, raw, mentions)
+                if any(not item.indefinite for item, _ in found):
+                    items.pop()
+                    requested_spans.pop()
+            previous = found
+            for item, span in found:
                 items.append(item)
                 requested_spans.append((span[0] + offset, span[1] + offset))
             all_tokens.extend(tokens)
@@ -315,15 +331,31 @@ class InstructionParser:
                 continue
             start = index + length
             chunks = self._split(tokens, start, protected)
-            for chunk_start, chunk_end in chunks:
-                item = self._item(tokens, raw, chunk_start, chunk_end, mentions)
+            for number, (chunk_start, chunk_end) in enumerate(chunks):
+                following = chunks[number + 1][0] if number + 1 < len(chunks) else None
+                listed = following is not None and _starts_next_item(tokens, following)
+                # An indefinite item's purpose runs on ("something to measure the pipe and the
+                # wall") unless a listed item follows ("something to dry off with and something to ...").
+                item = self._item(tokens, raw, chunk_start, chunk_end, mentions, run_on=not listed)
                 if item is None:
                     continue
                 found.append(item)
-                if item[0].indefinite:
+                if item[0].indefinite and not listed:
                     return found  # the rest of the clause says what the indefinite item is for
             index = chunks[-1][1] if chunks else start
             index = max(index, start)
+        return found
+
+    def _list_items(
+        self, tokens: list[str], raw: list[str], mentions: list[Mention]
+    ) -> list[tuple[ItemRequest, tuple[int, int]]]:
+        """The items of a bare list clause ("an umbrella, a jacket and some boots"), no verb needed."""
+        protected = {index for m in mentions for index in range(m.start, m.end)}
+        found = []
+        for chunk_start, chunk_end in self._split(tokens, 0, protected):
+            item = self._item(tokens, raw, chunk_start, chunk_end, mentions, run_on=False)
+            if item is not None:
+                found.append(item)
         return found
 
     def _split(self, tokens: list[str], start: int, protected: set[int]) -> list[tuple[int, int]]:
@@ -351,7 +383,14 @@ class InstructionParser:
         return index > 0 and word[:1].isupper() and self.vocabulary.lookup(word) is None
 
     def _item(
-        self, tokens: list[str], raw: list[str], start: int, end: int, mentions: list[Mention]
+        self,
+        tokens: list[str],
+        raw: list[str],
+        start: int,
+        end: int,
+        mentions: list[Mention],
+        *,
+        run_on: bool = True,
     ) -> tuple[ItemRequest, tuple[int, int]] | None:
         count = 1
         index = start
@@ -371,7 +410,12 @@ class InstructionParser:
         in_name = any(m.start == index and m.end > index + 1 for m in mentions)
         state = next((i for i in range(index, end) if tokens[i] in _STATES), None)
         if (tokens[index] in INDEFINITE and not in_name) or state is not None:
-            rest = tokens[index + 1 :] if state is None else [*tokens[index:state], *tokens[state + 1 :]]
+            stop = len(tokens) if run_on else end
+            rest = (
+                tokens[index + 1 : stop]
+                if state is None
+                else [*tokens[index:state], *tokens[state + 1 : stop]]
+            )
             wear = tokens[index] in _WEAR_WORDS or any(word in _WEAR_WORDS for word in rest)
             item = ItemRequest(
                 text,
@@ -382,6 +426,7 @@ class InstructionParser:
                 single=state is None and tokens[index] in _SINGLE,
                 wear=wear,
                 purpose=purpose_phrase(rest),
+                description=_describe(tokens[index:stop]),
             )
             return item, (index, index + 1)  # nouns of the purpose stay incidental ("a pipe")
         head_end = index
@@ -410,7 +455,14 @@ class InstructionParser:
         ]
         attributes += _tail_attributes(tokens[head_end:end], mentions, head_end)
         return (
-            ItemRequest(text, name, head, tuple(dict.fromkeys(attributes)), count=count),
+            ItemRequest(
+                text,
+                name,
+                head,
+                tuple(dict.fromkeys(attributes)),
+                count=count,
+                description=_describe(tokens[index:end]),
+            ),
             (index, head_end),
         )
 
@@ -421,6 +473,49 @@ _VERB_CONTEXT = frozenset({"", ",", "to", "i", "we", "you", "they", "please", "l
 def _used_as_verb(tokens: list[str], index: int) -> bool:
     """True for a vocabulary word read as a verb ("I need to *ladle* it"), not a thing acted on."""
     return (tokens[index - 1] if index > 0 else "") in _VERB_CONTEXT
+
+
+def _clauses(instruction: str) -> tuple[list[str], set[int]]:
+    """The instruction's clauses, and the indices of those that follow a colon (an elaboration)."""
+    parts = _CLAUSE_BREAK.split(instruction)
+    clauses: list[str] = []
+    elaborations: set[int] = set()
+    after_colon = False
+    for position, part in enumerate(parts):
+        if position % 2:  # the captured break
+            after_colon = ":" in part
+            continue
+        if part.strip():
+            if after_colon:
+                elaborations.add(len(clauses))
+            clauses.append(part.strip())
+    return clauses, elaborations
+
+
+def _is_state_request(found: list[tuple[ItemRequest, tuple[int, int]]]) -> bool:
+    """True when a clause's only request is a state ("get Maria ready", "get him dressed")."""
+    return (
+        len(found) == 1
+        and found[0][0].indefinite
+        and any(word in _STATES for word in found[0][0].text.split())
+    )
+
+
+def _starts_next_item(tokens: list[str], chunk_start: int) -> bool:
+    """True when the chunk at ``chunk_start`` is a listed item: after a comma, or "and something"."""
+    before = tokens[max(0, chunk_start - 2) : chunk_start]
+    return "," in before or (chunk_start < len(tokens) and tokens[chunk_start] in INDEFINITE)
+
+
+_ARTICLES = frozenset({"a", "an", "the", "some", "any", "my", "his", "her", "their", "our", "your", "its"})
+
+
+def _describe(words: list[str]) -> str:
+    """An item's words for embedding: commas and leading articles dropped."""
+    words = [word for word in words if word != ","]
+    while words and words[0] in _ARTICLES:
+        words = words[1:]
+    return " ".join(words)
 
 
 def _inside(index: int, mentions: list[Mention]) -> bool:

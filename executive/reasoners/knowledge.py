@@ -47,12 +47,24 @@ class Vocabulary:
     Attributes:
         names: canonical names, in file order.
         aliases: canonical name -> its aliases (without the canonical name itself).
+        sections: canonical name -> the ``# --- SECTION`` header it is listed under (``"tools and
+            hardware"``), ``""`` before any header: a coarse kind of each object.
     """
 
     names: tuple[str, ...]
     aliases: dict[str, tuple[str, ...]]
     _exact: dict[tuple[str, ...], str] = field(repr=False)
     _keyed: dict[tuple[str, ...], str] = field(repr=False)
+    sections: dict[str, str] = field(default_factory=dict)
+
+    def in_section(self, word: str) -> tuple[str, ...]:
+        """Names whose section header has ``word`` as a word (singular or plural: "tools", "tool")."""
+        key = key_of([word])
+        return tuple(
+            name
+            for name in self.names
+            if any(key_of([part]) == key for part in tokenize(self.sections.get(name, "")))
+        )
 
     @classmethod
     def from_lines(cls, lines: list[str], source: str = "<vocabulary>") -> Vocabulary:
@@ -65,8 +77,12 @@ class Vocabulary:
         aliases: dict[str, tuple[str, ...]] = {}
         exact: dict[tuple[str, ...], str] = {}
         keyed: dict[tuple[str, ...], str] = {}
+        sections: dict[str, str] = {}
+        section = ""
         for number, raw in enumerate(lines, start=1):
             line = raw.strip()
+            if line.startswith("# ---"):
+                section = " ".join(tokenize(line[5:]))
             if not line or line.startswith("#"):
                 continue
             group = [" ".join(tokenize(part)) for part in line.split("|")]
@@ -75,6 +91,7 @@ class Vocabulary:
             if canonical in aliases:
                 raise KnowledgeError(f"{source}:{number}: duplicate canonical name {canonical!r}")
             names.append(canonical)
+            sections[canonical] = section
             aliases[canonical] = tuple(group[1:])
             for surface in group:
                 tokens = tuple(surface.split())
@@ -84,7 +101,7 @@ class Vocabulary:
         # Singularised keys second, so an exact surface form always wins ("glasses" vs "glass").
         for tokens, canonical in exact.items():
             keyed.setdefault(key_of(tokens), canonical)
-        return cls(tuple(names), aliases, exact, keyed)
+        return cls(tuple(names), aliases, exact, keyed, sections)
 
     def __len__(self) -> int:
         return len(self.names)
@@ -182,11 +199,24 @@ class RoomType:
 
 @dataclass(frozen=True)
 class KnowledgeBase:
-    """Contexts, room types and the vocabulary they are written in."""
+    """Contexts, room types and the vocabulary they are written in.
+
+    Attributes:
+        vocabulary: the object vocabulary.
+        contexts: needs and situations -> objects.
+        rooms: room types.
+        uses: canonical name -> what the object is for (``"hammer"`` -> ``"drive nails ..."``).
+    """
 
     vocabulary: Vocabulary
     contexts: tuple[Context, ...]
     rooms: tuple[RoomType, ...]
+    uses: dict[str, str] = field(default_factory=dict)
+
+    def description(self, name: str) -> str:
+        """``"NAME: USE"`` for a name with a use, else the name: the text embedded for purposes."""
+        use = self.uses.get(name)
+        return f"{name}: {use}" if use else name
 
     def context(self, name: str) -> Context:
         """The context called ``name``.
@@ -297,8 +327,8 @@ def load_knowledge(
     vocabulary = Vocabulary.from_lines(vocabulary_path.read_text().splitlines(), str(vocabulary_path))
     raw = yaml.safe_load(knowledge_path.read_text())
     source = str(knowledge_path)
-    if not isinstance(raw, dict) or set(raw) != {"rooms", "contexts"}:
-        raise KnowledgeError(f"{source}: expected exactly the top-level keys 'rooms' and 'contexts'")
+    if not isinstance(raw, dict) or not {"rooms", "contexts"} <= set(raw) <= {"rooms", "contexts", "uses"}:
+        raise KnowledgeError(f"{source}: expected the top-level keys 'rooms', 'contexts' and optional 'uses'")
     rooms = _parse_rooms(raw["rooms"], f"{source}: rooms")
     room_names = {room.name for room in rooms}
     contexts_raw = raw["contexts"]
@@ -312,10 +342,29 @@ def load_knowledge(
     duplicates = sorted({name for name in names if names.count(name) > 1})
     if duplicates:
         raise KnowledgeError(f"{source}: duplicate context names {duplicates}")
+    uses = _parse_uses(raw.get("uses"), f"{source}: uses", vocabulary)
     _LOG.debug(
         "loaded %d contexts, %d rooms, %d vocabulary names", len(contexts), len(rooms), len(vocabulary)
     )
-    return KnowledgeBase(vocabulary, contexts, rooms)
+    return KnowledgeBase(vocabulary, contexts, rooms, uses)
+
+
+def _parse_uses(raw: Any, where: str, vocabulary: Vocabulary) -> dict[str, str]:
+    if raw is None:
+        return {}
+    if not isinstance(raw, dict):
+        raise KnowledgeError(f"{where}: expected a mapping of object name -> use")
+    uses: dict[str, str] = {}
+    for name, use in raw.items():
+        canonical = vocabulary.lookup(str(name))
+        if canonical is None:
+            raise KnowledgeError(f"{where}.{name}: {name!r} is not in the vocabulary")
+        if not isinstance(use, str) or not use.strip():
+            raise KnowledgeError(f"{where}.{name}: expected a non-empty string, got {use!r}")
+        if canonical in uses:
+            raise KnowledgeError(f"{where}.{name}: a second use for {canonical!r}")
+        uses[canonical] = use.strip()
+    return uses
 
 
 @lru_cache(maxsize=1)

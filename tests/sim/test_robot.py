@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import math
 
 import numpy as np
@@ -49,7 +50,7 @@ def test_drive_at_a_wall_stays_on_its_side() -> None:
         assert robot.blocked_steps > 100
         assert robot.is_following  # it never arrives; the tree's ProgressMonitor decides
         # Head-on, sliding finds no way past: the odometer is what it drove, all but ~0.1 m of it in x.
-        driven = sum(np.hypot(b.x - a.x, b.y - a.y) for a, b in zip(poses, poses[1:], strict=False))
+        driven = sum(np.hypot(b.x - a.x, b.y - a.y) for a, b in itertools.pairwise(poses))
         assert robot.odometer_m == pytest.approx(driven + (poses[0].x - 3.0), abs=0.02)
         assert robot.odometer_m == pytest.approx(robot.pose.x - 3.0, abs=0.1)
 

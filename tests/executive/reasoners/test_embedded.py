@@ -202,3 +202,23 @@ def test_decomposition_takes_at_most_50_ms(reasoner: EmbeddedReasoner) -> None:
             times.append((time.perf_counter() - start) * 1000.0)
         best_of_three.append(min(times))
     assert statistics.median(best_of_three) <= 50.0, best_of_three
+
+
+@pytest.mark.parametrize(
+    ("instruction", "targets"),
+    [
+        # The purposes choose among the category's tools instead of expanding all of them.
+        ("Check the garage for tools: I need something to cut metal and something to turn screws.",
+         {"hacksaw", "screwdriver"}),
+        ("Check the garage for tools. I want to tighten a nut and then cut a plank.", {"wrench", "saw"}),
+        # Each "something to X" is grounded on its own, through the objects' uses.
+        ("Find something to sweep the floor with and something to brush my teeth.", {"broom", "toothbrush"}),
+        # A relative clause chooses among the refinements of a generic noun.
+        ("Bring me the jacket that keeps me warm in the snow.", {"winter coat"}),
+        ("Find the thing she rides to school.", {"bicycle"}),
+    ],
+)  # fmt: skip
+def test_purposes_and_relative_clauses_choose_objects(
+    reasoner: EmbeddedReasoner, instruction: str, targets: set[str]
+) -> None:
+    assert _names(reasoner.decompose(instruction, EMPTY)) == targets

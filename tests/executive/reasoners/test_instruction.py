@@ -73,6 +73,7 @@ def test_indefinite_requests(parser: InstructionParser) -> None:
         indefinite=True,
         single=True,
         purpose="to measure the perimeter of a pipe",
+        description="something to measure the perimeter of a pipe",
     )
     assert tape.incidental == ("pipe",)  # mentioned, not requested
     (ready,) = parser.parse("It's raining, get me ready.").items
@@ -106,3 +107,30 @@ def test_purpose_phrase() -> None:
     assert purpose_phrase(words) == "to sew it back on"
     assert purpose_phrase(["for", "sunburn"]) == "for sunburn"
     assert purpose_phrase(["the", "equipment"]) == ""
+
+
+def test_relative_clauses_end_the_head_noun(parser: InstructionParser) -> None:
+    parsed = parser.parse("Bring him the aid he walks with, something cosy for his feet, and the novel.")
+    aid, cosy, novel = parsed.items
+    assert (aid.head, aid.description) == ("aid", "aid he walks with")
+    assert cosy.indefinite and cosy.single and cosy.description == "something cosy for his feet"
+    assert novel.head == "novel"  # the listed item after the indefinite one is not lost
+
+
+def test_two_purposes_give_two_indefinite_items(parser: InstructionParser) -> None:
+    parsed = parser.parse("Find me something to dry off with and something to wrap myself in.")
+    assert [item.purpose for item in parsed.items] == ["to dry off with", "to wrap myself in"]
+    # Without a listed item after it, the purpose runs to the end of the clause.
+    (tape,) = parser.parse("Find something to measure the pipe and the wall.").items
+    assert tape.purpose == "to measure the pipe and the wall"
+
+
+def test_a_list_after_a_colon_says_what_ready_means(parser: InstructionParser) -> None:
+    parsed = parser.parse(
+        "Get Maria ready to head out: an umbrella, a jacket that will keep her dry and some suitable footwear."
+    )
+    assert [item.name for item in parsed.items] == ["umbrella", "jacket", "shoes"]
+    assert not any(item.indefinite for item in parsed.items)
+    assert "suit" not in {m.canonical for m in parsed.mentions}  # whole words only
+    # A colon without a preceding "ready" request does not turn a clause into items.
+    assert parser.parse("Note: umbrellas are great.").items == ()

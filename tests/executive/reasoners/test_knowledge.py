@@ -186,3 +186,22 @@ def test_malformed_knowledge_names_file_and_field(tmp_path: Path, contexts: str,
     with pytest.raises(KnowledgeError, match=message) as caught:
         _load(tmp_path, contexts)
     assert "k.yaml" in str(caught.value)
+
+
+def test_uses_describe_many_objects(kb: KnowledgeBase) -> None:
+    assert len(kb.uses) >= len(kb.vocabulary) // 2
+    assert all(name in kb.vocabulary.names for name in kb.uses)
+    assert kb.description("hammer").startswith("hammer: ")
+    assert kb.description("flux capacitor") == "flux capacitor"
+    assert "hammer" in kb.vocabulary.in_section("tools")
+    assert "umbrella" not in kb.vocabulary.in_section("tool")
+
+
+@pytest.mark.parametrize(
+    ("uses", "message"),
+    [("uses:\n  kite: fly it\n", "not in the vocabulary"), ("uses:\n  umbrella: ''\n", "non-empty string")],
+)
+def test_malformed_uses_name_file_and_field(tmp_path: Path, uses: str, message: str) -> None:
+    contexts = "contexts:\n  - {name: rain, phrases: [x], objects: [{name: umbrella}]}\n"
+    with pytest.raises(KnowledgeError, match=message):
+        _load(tmp_path, contexts + uses)
