@@ -19,6 +19,7 @@ constructs, and the tests check that the grammar is applied (compact answers).
 
 from __future__ import annotations
 
+import ctypes
 import logging
 import threading
 import time
@@ -155,19 +156,22 @@ class LlamaCppReasoner(ChatReasoner):
         super().__init__(transport, self.model_path.stem, timeout_s, chat)
 
     def close(self) -> None:
-        """Free the model (later calls fail with ``ReasonerError``).
+        """Detach the model (later calls fail with ``ReasonerError``).
 
-        The server is destroyed on a daemon thread: llama.cpp's destructor waits for any
-        generation still running (one abandoned at its deadline), and a mission shutting down
-        must not wait for that.
+        The server is deliberately never destroyed: xllamacpp's ``Server`` destructor can block
+        forever while holding the GIL (seen with 2026.10 after an abandoned streamed generation),
+        which would freeze the whole process. Its memory is returned when the process exits.
         """
         with self._close_lock:
             server, self._server = self._server, None
             self.transport = _ClosedTransport(self.transport.endpoint)
         if server is not None:
-            holder = [server]
-            del server
-            threading.Thread(target=holder.clear, name="llamacpp-close", daemon=True).start()
+            _RETIRED_SERVERS.append(server)
+            ctypes.pythonapi.Py_IncRef(ctypes.py_object(server))  # survives interpreter teardown too
+
+
+_RETIRED_SERVERS: list[Any] = []
+"""Closed servers, kept alive on purpose (see :meth:`LlamaCppReasoner.close`)."""
 
 
 class _ClosedTransport:
