@@ -20,14 +20,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, NoReturn
 
-import yaml
-
 from executive.keep_out import KeepOutZone
 from executive.methods import METHODS
 from executive.plan import normalise_name
 from executive.runner import VIZ_MODES, SimRunConfig
 from sim.profiles import PROFILES
-from sim.scenes import Scene, SceneError, load_scene
+from sim.scenes import Scene, SceneError, load_scene, load_strict_yaml
 from sim.tasks import objects_matching
 
 REASONER_OPTIONS: dict[str, tuple[str, ...]] = {
@@ -210,33 +208,8 @@ def mission_from_dict(data: object, source: str = "<memory>", base_dir: Path | N
     return _MissionParser(source, base_dir or Path.cwd()).mission(data)
 
 
-class _StrictLoader(yaml.SafeLoader):
-    """A safe loader that refuses duplicate mapping keys (PyYAML silently keeps the last one)."""
-
-    def construct_mapping(self, node: yaml.MappingNode, deep: bool = False) -> dict[Any, Any]:
-        seen: set[object] = set()
-        for key_node, _ in node.value:
-            key = self.construct_object(key_node, deep=deep)
-            try:
-                duplicate = key in seen
-            except TypeError:
-                continue  # unhashable keys: the base class reports them
-            if duplicate:
-                raise yaml.constructor.ConstructorError(
-                    None, None, f"duplicate key {key!r}", key_node.start_mark
-                )
-            seen.add(key)
-        return super().construct_mapping(node, deep)
-
-
 def _parse_yaml(text: str, file: str) -> object:
-    try:
-        return yaml.load(text, Loader=_StrictLoader)  # safe constructor: no arbitrary objects
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
-        problem = getattr(exc, "problem", None) or str(exc)
-        raise MissionFileError(file, "<yaml>", f"YAML syntax error{where}: {problem}") from exc
+    return load_strict_yaml(text, file, MissionFileError)
 
 
 def _join(path: str, key: str) -> str:

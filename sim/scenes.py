@@ -9,6 +9,7 @@ from __future__ import annotations
 import logging
 import math
 import re
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, NoReturn
@@ -280,14 +281,20 @@ class _StrictLoader(_SafeLoader):
         return super().construct_mapping(node, deep)
 
 
-def _parse_yaml(text: str, file: str) -> object:
+def load_strict_yaml(text: str, file: str, error: Callable[[str, str, str], Exception]) -> object:
+    """Parse ``text`` with the safe loader, refusing duplicate keys; a YAML error becomes
+    ``error(file, "<yaml>", reason)`` with the line and column (scene, suite and mission files)."""
     try:
         return yaml.load(text, Loader=_StrictLoader)  # safe constructor: no arbitrary objects
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
         problem = getattr(exc, "problem", None) or str(exc)
-        raise SceneError(file, "<yaml>", f"YAML syntax error{where}: {problem}") from exc
+        raise error(file, "<yaml>", f"YAML syntax error{where}: {problem}") from exc
+
+
+def _parse_yaml(text: str, file: str) -> object:
+    return load_strict_yaml(text, file, SceneError)
 
 
 def _box_contains(box: Box, x: float, y: float) -> bool:

@@ -14,17 +14,10 @@ import math
 import re
 from dataclasses import dataclass, replace
 from pathlib import Path
-from typing import Any, NoReturn
-
-import yaml
+from typing import NoReturn
 
 from sim.geometry import point_box_distance, point_segment_distance, rotated_extent
-from sim.scenes import START_CLEARANCE_M, Scene, SceneError, SceneObject, load_scene
-
-try:  # libyaml's parser when PyYAML was built with it; safe either way
-    from yaml import CSafeLoader as _SafeLoader
-except ImportError:  # pragma: no cover - depends on how PyYAML was built
-    from yaml import SafeLoader as _SafeLoader  # type: ignore[assignment]
+from sim.scenes import START_CLEARANCE_M, Scene, SceneError, SceneObject, load_scene, load_strict_yaml
 
 TASKS_DIR = Path(__file__).parent / "tasks"
 
@@ -197,33 +190,8 @@ def _cached_scene(ref: str) -> Scene:
     return load_scene(ref)
 
 
-class _StrictLoader(_SafeLoader):
-    """A safe loader that refuses duplicate mapping keys (PyYAML silently keeps the last one)."""
-
-    def construct_mapping(self, node: yaml.MappingNode, deep: bool = False) -> dict[Any, Any]:
-        seen: set[object] = set()
-        for key_node, _ in node.value:
-            key = self.construct_object(key_node, deep=deep)
-            try:
-                duplicate = key in seen
-            except TypeError:
-                continue  # unhashable keys: the base class reports them
-            if duplicate:
-                raise yaml.constructor.ConstructorError(
-                    None, None, f"duplicate key {key!r}", key_node.start_mark
-                )
-            seen.add(key)
-        return super().construct_mapping(node, deep)
-
-
 def _parse_yaml(text: str, file: str) -> object:
-    try:
-        return yaml.load(text, Loader=_StrictLoader)  # safe constructor: no arbitrary objects
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
-        problem = getattr(exc, "problem", None) or str(exc)
-        raise SuiteError(file, "<yaml>", f"YAML syntax error{where}: {problem}") from exc
+    return load_strict_yaml(text, file, SuiteError)
 
 
 class _SuiteParser:
