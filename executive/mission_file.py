@@ -25,7 +25,7 @@ from executive.methods import METHODS
 from executive.plan import normalise_name
 from executive.runner import VIZ_MODES, SimRunConfig
 from sim.profiles import PROFILES
-from sim.scenes import Scene, SceneError, load_scene, load_strict_yaml
+from sim.scenes import FileFieldError, Scene, SceneError, load_scene, load_strict_yaml
 from sim.tasks import objects_matching
 
 REASONER_OPTIONS: dict[str, tuple[str, ...]] = {
@@ -54,14 +54,8 @@ _REPORT_KEYS = {"kind": True, "path": False}
 _SIM_ONLY = ("method", "reasoner", "target_budgets_s", "keep_out", "targets", "success_radius_m", "out")
 
 
-class MissionFileError(ValueError):
+class MissionFileError(FileFieldError):
     """A mission file that cannot be used: names the file, the field path and the reason."""
-
-    def __init__(self, file: str, field_path: str, reason: str) -> None:
-        super().__init__(f"{file}: {field_path}: {reason}")
-        self.file = file
-        self.field_path = field_path
-        self.reason = reason
 
 
 @dataclass(frozen=True)

@@ -17,7 +17,15 @@ from pathlib import Path
 from typing import NoReturn
 
 from sim.geometry import point_box_distance, point_segment_distance, rotated_extent
-from sim.scenes import START_CLEARANCE_M, Scene, SceneError, SceneObject, load_scene, load_strict_yaml
+from sim.scenes import (
+    START_CLEARANCE_M,
+    FileFieldError,
+    Scene,
+    SceneError,
+    SceneObject,
+    load_scene,
+    load_strict_yaml,
+)
 
 TASKS_DIR = Path(__file__).parent / "tasks"
 
@@ -26,24 +34,29 @@ MAX_TIME_LIMIT_S = 86_400.0
 MAX_SUCCESS_RADIUS_M = 10.0
 """Largest accepted success radius, metres (beyond it "found" stops meaning anything)."""
 
-_ROOT_KEYS = {"name": True, "time_limit_s": True, "success_radius_m": True, "episodes": True,
-              "description": False}
-_EPISODE_KEYS = {"id": True, "scene": True, "instruction": True, "targets": True, "time_limit_s": False,
-                 "start": False}
+_ROOT_KEYS = {
+    "name": True,
+    "time_limit_s": True,
+    "success_radius_m": True,
+    "episodes": True,
+    "description": False,
+}
+_EPISODE_KEYS = {
+    "id": True,
+    "scene": True,
+    "instruction": True,
+    "targets": True,
+    "time_limit_s": False,
+    "start": False,
+}
 # Ids end up in result keys, file names and table rows: keep them to one plain token.
 _ID_PATTERN = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]*$")
 
 _log = logging.getLogger(__name__)
 
 
-class SuiteError(ValueError):
+class SuiteError(FileFieldError):
     """A suite file that cannot be used: names the file, the field path and the reason."""
-
-    def __init__(self, file: str, field_path: str, reason: str) -> None:
-        super().__init__(f"{file}: {field_path}: {reason}")
-        self.file = file
-        self.field_path = field_path
-        self.reason = reason
 
 
 @dataclass(frozen=True)
@@ -227,8 +240,14 @@ class _SuiteParser:
                 self.fail(f"episodes[{i}].id", reason)
             first_seen[spec.episode_id] = i
             episodes.append(spec)
-        return Suite(name=name, source=self.file, time_limit_s=time_limit_s, success_radius_m=radius,
-                     episodes=tuple(episodes), description=description)
+        return Suite(
+            name=name,
+            source=self.file,
+            time_limit_s=time_limit_s,
+            success_radius_m=radius,
+            episodes=tuple(episodes),
+            description=description,
+        )
 
     def episode(
         self, data: object, path: str, suite: str, default_limit: float, radius: float
@@ -240,12 +259,21 @@ class _SuiteParser:
         targets = self.targets(fields["targets"], f"{path}.targets", scene)
         time_limit_s = (
             self.time_limit(fields["time_limit_s"], f"{path}.time_limit_s")
-            if "time_limit_s" in fields else default_limit
+            if "time_limit_s" in fields
+            else default_limit
         )
         start = self.start(fields["start"], f"{path}.start", scene) if "start" in fields else None
-        return EpisodeSpec(suite=suite, episode_id=episode_id, scene=scene_ref, scene_name=scene.name,
-                           instruction=instruction, targets=targets, time_limit_s=time_limit_s,
-                           success_radius_m=radius, start=start)
+        return EpisodeSpec(
+            suite=suite,
+            episode_id=episode_id,
+            scene=scene_ref,
+            scene_name=scene.name,
+            instruction=instruction,
+            targets=targets,
+            time_limit_s=time_limit_s,
+            success_radius_m=radius,
+            start=start,
+        )
 
     def scene(self, data: object, path: str) -> tuple[str, Scene]:
         text = self.string(data, path)
@@ -289,15 +317,20 @@ class _SuiteParser:
         for item in scene.furniture:
             gap = point_box_distance(x, y, item.box)
             if gap < START_CLEARANCE_M:
-                self.fail(path, f"({x}, {y}) is {gap:.2f} m from the {item.label}; "
-                                f"needs {START_CLEARANCE_M} m clearance")
+                self.fail(
+                    path,
+                    f"({x}, {y}) is {gap:.2f} m from the {item.label}; needs {START_CLEARANCE_M} m clearance",
+                )
         for obj in scene.objects:
             ex, ey = rotated_extent(obj.size[0], obj.size[1], obj.yaw)
             px, py = obj.position
             gap = point_box_distance(x, y, (px - ex, py - ey, px + ex, py + ey))
             if gap < START_CLEARANCE_M:
-                self.fail(path, f"({x}, {y}) is {gap:.2f} m from object {obj.id!r}; "
-                                f"needs {START_CLEARANCE_M} m clearance")
+                self.fail(
+                    path,
+                    f"({x}, {y}) is {gap:.2f} m from object {obj.id!r}; "
+                    f"needs {START_CLEARANCE_M} m clearance",
+                )
         return (x, y, yaw)
 
     # -- value checks -----------------------------------------------------------------------
@@ -307,8 +340,7 @@ class _SuiteParser:
             self.fail(path, f"must be a mapping, got {type(data).__name__}")
         for key in data:
             if key not in keys:
-                self.fail(f"{path}.{key}" if path else str(key),
-                          f"unknown key (allowed: {', '.join(keys)})")
+                self.fail(f"{path}.{key}" if path else str(key), f"unknown key (allowed: {', '.join(keys)})")
         for key, required in keys.items():
             if required and key not in data:
                 self.fail(f"{path}.{key}" if path else key, "missing required key")
