@@ -42,7 +42,14 @@ from executive.reasoners.protocol import Reasoner
 _LOG = logging.getLogger(__name__)
 
 EVAL_DIR = Path(__file__).resolve().parent / "reasoners" / "eval"
-SETS = {"seen": EVAL_DIR / "seen.yaml", "unseen": EVAL_DIR / "unseen.yaml"}
+SETS = {
+    "seen": EVAL_DIR / "seen.yaml",
+    "unseen": EVAL_DIR / "unseen.yaml",
+    "blind": EVAL_DIR / "unseen_blind.yaml",
+}
+"""The instruction sets: ``seen`` (the knowledge base's own kinds), ``unseen`` (concepts outside
+it, written before tuning but read since: a development set now), ``blind`` (written on
+2026-12-14 by someone who had not read the reasoner or its results; never used for tuning)."""
 KINDS = ("implicit", "hierarchical", "social", "multi_target", "description", "count")
 
 

@@ -23,6 +23,7 @@ objects with room-type descriptions.
 
 from __future__ import annotations
 
+import itertools
 import logging
 from dataclasses import dataclass, field
 
@@ -31,10 +32,16 @@ import numpy.typing as npt
 
 from executive.plan import GoToTask, MemorySummary, Plan, SubtaskEvent, Target, normalise_name
 from executive.reasoners.instruction import InstructionParser, ItemRequest, ParsedInstruction
-from executive.reasoners.knowledge import Context, ContextObject, KnowledgeBase, default_knowledge
+from executive.reasoners.knowledge import (
+    Context,
+    ContextObject,
+    KnowledgeBase,
+    LexicalIndex,
+    default_knowledge,
+)
 from executive.reasoners.protocol import Candidate, ReasonerError, Verification
 from executive.reasoners.symbolic import advance, next_subtasks
-from executive.reasoners.text import key_of, tokenize
+from executive.reasoners.text import STOP_WORDS, content_stems, key_of, stem, tokenize
 from skills.embeddings import Embedder, Vectors, cosine, shared_embedder
 
 _LOG = logging.getLogger(__name__)
@@ -66,6 +73,14 @@ class EmbeddedReasonerParams:
             context when that object fits the request better by more than this, and at least
             ``outside_context_threshold``.
         outside_context_threshold: see ``outside_context_margin``.
+        name_discount: for an object with a known use, a purpose query's similarity to its name
+            counts this much less than the similarity to its use ("NAME: USE").
+        lexical_weight: cosine units added per unit of ``LexicalIndex`` score (shared word stems
+            weighted by rarity) when objects are retrieved by name or use.
+        lexical_cap: the largest lexical score counted (one rare shared stem scores about 1.0).
+        verb_weight: query weight of a purpose's verb ("to *blend* fruit"), against 1.0 for the
+            request's own words and ``context_word_weight`` for the rest of the instruction.
+        context_word_weight: see ``verb_weight``.
     """
 
     context_threshold: float = 0.55
@@ -75,13 +90,18 @@ class EmbeddedReasonerParams:
     sure_context_threshold: float = 0.62
     synonym_threshold: float = 0.82
     retrieval_threshold: float = 0.30
-    retrieval_margin: float = 0.03
+    retrieval_margin: float = 0.20
     retrieval_max: int = 2
     verify_threshold: float = 0.45
     max_prompts: int = 3
     description_threshold: float = 0.45
     outside_context_margin: float = 0.10
     outside_context_threshold: float = 0.50
+    name_discount: float = 0.10
+    lexical_weight: float = 0.08
+    lexical_cap: float = 2.0
+    verb_weight: float = 1.5
+    context_word_weight: float = 0.5
 
 
 @dataclass(frozen=True)
@@ -164,6 +184,7 @@ class EmbeddedReasoner:
         self._context_index = np.asarray(self._context_rows)
         self._surface_index = np.asarray(self._surface_rows)
         self._name_index = {name: index for index, name in enumerate(vocabulary.names)}
+        self._lexical = LexicalIndex(self.knowledge)
 
     # --- Reasoner protocol ---------------------------------------------------------------------
 
@@ -271,8 +292,12 @@ class EmbeddedReasoner:
             category = self._category_context(item.head)
             if category is not None:
                 # "check the garage for tools: something to knock a nail in": the purposes choose.
-                queries = [item_vectors[id(request)] for request in singles if id(request) in item_vectors]
-                queries = queries or list(goal_vectors)
+                queries = [
+                    (item_vectors[id(request)], request.description)
+                    for request in singles
+                    if id(request) in item_vectors
+                ]
+                queries = queries or list(zip(goal_vectors, goals, strict=True))
                 if queries:
                     self._choose_in_category(item, category, queries, parsed, grounding)
                     consumed |= {id(request) for request in singles}
@@ -295,22 +320,48 @@ class EmbeddedReasoner:
             if active:
                 self._ground_context(active, wear, single, purpose_scores, parsed, grounding)
             else:
+                if len(purpose_vectors):
+                    # A stated purpose ("I'd like to blend some fruit") is matched against uses too.
+                    query = _mean_row(np.vstack([gist, purpose_vectors[0]]))[0]
+                    name_scores = np.maximum(name_scores - self.params.name_discount, self._use_scores(query))
                 self._ground_unknown_concept(parsed, name_scores, single, grounding)
         return grounding
 
-    def _use_scores(self, query: Vectors) -> npt.NDArray[np.float64]:
-        """Per vocabulary name: the best cosine of ``query`` (a unit vector) to its surfaces or its use."""
+    def _use_scores(
+        self, query: Vectors, bonus: npt.NDArray[np.float64] | None = None
+    ) -> npt.NDArray[np.float64]:
+        """Per vocabulary name: the best cosine of ``query`` (a unit vector) to its surfaces or its use,
+        plus the lexical ``bonus`` (see ``_lexical_bonus``) when given."""
         scores = self._name_scores(query[None, :])
         if len(self._use_index):
-            uses = cosine(query[None, :], self._use_bank)[0]
-            np.maximum.at(scores, self._use_index, uses.astype(np.float64))
-        return scores
+            # What an object is FOR decides a purpose: its "NAME: USE" text counts in full, its
+            # name alone (a word of it may echo the purpose: "stand" in "tv stand") at a discount.
+            uses = cosine(query[None, :], self._use_bank)[0].astype(np.float64)
+            named = scores[self._use_index] - self.params.name_discount
+            scores[self._use_index] = np.maximum(uses, named)
+        return scores if bonus is None else scores + bonus
+
+    def _lexical_bonus(self, parsed: ParsedInstruction, own: str = "") -> npt.NDArray[np.float64]:
+        """Per vocabulary name: cosine units earned by word stems shared with the request.
+
+        ``own`` (the request's own words, e.g. ``"something to open it"``) weighs 1.0, the rest of
+        the instruction ``context_word_weight``, and each purpose verb ("to *ladle* it") ``verb_weight``.
+        With ``own`` empty the whole instruction is the request.
+        """
+        params = self.params
+        own_words = tokenize(own) if own else list(parsed.tokens)
+        terms = [(word, params.context_word_weight) for word in content_stems(parsed.tokens)]
+        terms += [(word, 1.0) for word in content_stems(own_words)]
+        verbs = purpose_verbs(own_words) or (purpose_verbs(list(parsed.tokens)) if not own else [])
+        verb_terms = [(stem(verb), params.verb_weight) for verb in verbs]
+        lexical = np.minimum(self._lexical.scores(terms, verb_terms), params.lexical_cap)
+        return params.lexical_weight * lexical
 
     def _choose_in_category(
         self,
         item: ItemRequest,
         category: Context,
-        queries: list[Vectors],
+        queries: list[tuple[Vectors, str]],
         parsed: ParsedInstruction,
         grounding: Grounding,
     ) -> None:
@@ -322,8 +373,8 @@ class EmbeddedReasoner:
         members = [name for name in dict.fromkeys(members) if not self._is_incidental(name, parsed)]
         by_name = {obj.name: obj for obj in category.objects}
         rows = [self._name_index[name] for name in members]
-        for query in queries:
-            scores = self._use_scores(query)[rows]
+        for query, own in queries:
+            scores = self._use_scores(query, self._lexical_bonus(parsed, own))[rows]
             name = members[int(np.argmax(scores))]
             obj = by_name.get(name)
             target = (
@@ -346,7 +397,8 @@ class EmbeddedReasoner:
         grounding: Grounding,
     ) -> None:
         """A "something to X" request: the object whose name or use fits X best (active context first)."""
-        scores = self._without_incidental(self._use_scores(query), parsed)
+        bonus = self._lexical_bonus(parsed, item.description)
+        scores = self._without_incidental(self._use_scores(query, bonus), parsed)
         for target in grounding.targets:
             if target.name in self._name_index:
                 scores[self._name_index[target.name]] = -1.0
@@ -578,7 +630,7 @@ class EmbeddedReasoner:
         grounding: Grounding,
     ) -> None:
         vocabulary = self.knowledge.vocabulary
-        scores = self._without_incidental(name_scores, parsed)
+        scores = self._without_incidental(name_scores + self._lexical_bonus(parsed), parsed)
         for target in grounding.targets:
             if target.name in self._name_index:
                 scores[self._name_index[target.name]] = -1.0
@@ -589,7 +641,11 @@ class EmbeddedReasoner:
                 f"no context and no vocabulary name above {self.params.retrieval_threshold}"
             )
             return
-        limit = 1 if single else self.params.retrieval_max
+        # One object per need: a bare purpose ("I'd like to blend some fruit"), "something" or "what
+        # we keep the petrol in" asks for one; a collective request ("her supplies", "the
+        # equipment", "what I need") for the few that serve it.
+        several = any(item.indefinite and set(item.text.split()) & _SEVERAL for item in parsed.items)
+        limit = self.params.retrieval_max if several and not single else 1
         heads: set[str] = set()
         for index in order[: 4 * limit]:
             score = float(scores[index])
@@ -696,6 +752,13 @@ def _has_description(item: ItemRequest) -> bool:
     return bool(item.description) and len(item.description.split()) > len(item.head.split())
 
 
+# Indefinite requests for several objects at once.
+_SEVERAL = frozenset(
+    {
+        "supplies", "equipment", "gear", "stuff", "things", "items", "essentials", "necessities", "kit",
+        "need", "needs",
+    }
+)  # fmt: skip
 _RELATIVE = frozenset({"that", "which", "who", "he", "she", "i", "we", "they", "you"})
 
 
@@ -724,6 +787,15 @@ def _goals(parsed: ParsedInstruction) -> list[str]:
             parts = [piece for part in parts for piece in part.split(marker)]
         goals += [part if part.startswith("to ") else f"to {part}" for part in parts if part.strip()]
     return goals
+
+
+def purpose_verbs(words: list[str]) -> list[str]:
+    """The verbs of the purposes in ``words``: the content word after each "to" (``"to *sew* it"``)."""
+    return [
+        following
+        for word, following in itertools.pairwise(words)
+        if word == "to" and following not in STOP_WORDS and following.isalpha()
+    ]
 
 
 def _mean_row(vectors: Vectors) -> Vectors:

@@ -9,14 +9,17 @@ name, every room hint a room type) and then read-only.
 from __future__ import annotations
 
 import logging
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+import numpy.typing as npt
 import yaml
 
-from executive.reasoners.text import key_of, tokenize
+from executive.reasoners.text import content_stems, key_of, stem, tokenize
 
 _LOG = logging.getLogger(__name__)
 
@@ -25,6 +28,8 @@ VOCABULARY_PATH = DATA_DIR / "vocabulary.txt"
 KNOWLEDGE_PATH = DATA_DIR / "knowledge.yaml"
 
 _MAX_NAME_WORDS = 5
+# Name words derived from a verb: the object is named for the action (blender, sewing kit).
+_DERIVED = ("er", "ers", "ing", "or", "ors")
 
 
 class KnowledgeError(ValueError):
@@ -98,6 +103,7 @@ class Vocabulary:
                 if tokens in exact:
                     raise KnowledgeError(f"{source}:{number}: {surface!r} already names {exact[tokens]!r}")
                 exact[tokens] = canonical
+        _check_compact_duplicates(exact, source)
         # Singularised keys second, so an exact surface form always wins ("glasses" vs "glass").
         for tokens, canonical in exact.items():
             keyed.setdefault(key_of(tokens), canonical)
@@ -148,6 +154,23 @@ class Vocabulary:
         # ("short" -> shorts); plurals and multi-word names match through the singular key.
         key = key_of(tokens)
         return self._keyed.get(key) if key != tokens or len(tokens) > 1 else None
+
+
+def _check_compact_duplicates(exact: dict[tuple[str, ...], str], source: str) -> None:
+    """Reject two canonical names spelled alike up to spaces and hyphens ("stepladder", "step ladder").
+
+    Raises:
+        KnowledgeError: naming both surfaces and their canonical names.
+    """
+    seen: dict[str, tuple[str, str]] = {}
+    for tokens, canonical in exact.items():
+        compact = "".join(tokens).replace("-", "")
+        other = seen.setdefault(compact, (" ".join(tokens), canonical))
+        if other[1] != canonical:
+            raise KnowledgeError(
+                f"{source}: {' '.join(tokens)!r} ({canonical}) and {other[0]!r} ({other[1]}) are one name "
+                "spelled two ways; make one an alias of the other"
+            )
 
 
 @dataclass(frozen=True)
@@ -236,6 +259,83 @@ class KnowledgeBase:
             for surface in (room.name, *room.aliases):
                 table[" ".join(tokenize(surface))] = room.name
         return table
+
+
+class LexicalIndex:
+    """Word-stem index over every vocabulary name: its surfaces and its use (the sparse half of retrieval).
+
+    MiniLM often misses that a verb names its instrument ("blend" -> blender, "knit" -> knitting
+    needles) or that a rare word of the instruction ("corked") is in an object's use ("pull the cork
+    out of a wine bottle"). This index scores, per name, the stems the query shares with the
+    name's surfaces (full weight) and with its use (``use_weight``), each weighted by its inverse
+    document frequency, so a stem that few objects share says more than a common one.
+
+    A purpose *verb* is matched apart: it names an object in full only through a derived word of
+    the name ("blend" -> blend*er*, "sew" -> sew*ing* kit, "open" -> bottle open*er*); the same word
+    used as a noun ("stand" in "tv stand", "fly" in "fly swatter") counts like a use word.
+
+    Args:
+        knowledge: the knowledge base whose vocabulary and uses are indexed.
+        use_weight: weight of a stem found only in an object's use, relative to one in its name.
+    """
+
+    def __init__(self, knowledge: KnowledgeBase, use_weight: float = 0.6) -> None:
+        vocabulary = knowledge.vocabulary
+        self.names = vocabulary.names
+        self.use_weight = use_weight
+        self._name_stems: list[frozenset[str]] = []
+        self._use_stems: list[frozenset[str]] = []
+        self._derived_stems: list[frozenset[str]] = []
+        for name in vocabulary.names:
+            words = tokenize(" ".join(vocabulary.surfaces(name)))
+            self._name_stems.append(frozenset(content_stems(words)))
+            self._derived_stems.append(frozenset(stem(word) for word in words if word.endswith(_DERIVED)))
+            self._use_stems.append(frozenset(content_stems(tokenize(knowledge.uses.get(name, "")))))
+        postings: dict[str, list[int]] = {}
+        for index, (named, used) in enumerate(zip(self._name_stems, self._use_stems, strict=True)):
+            for word in named | used:
+                postings.setdefault(word, []).append(index)
+        total = len(vocabulary.names)
+        self._postings = {word: np.asarray(rows, dtype=int) for word, rows in postings.items()}
+        # Inverse document frequency, scaled to 1.0 for a stem that only one name has.
+        self._idf = {
+            word: float(np.log((total + 1) / (len(rows) + 0.5)) / np.log((total + 1) / 1.5))
+            for word, rows in postings.items()
+        }
+
+    def idf(self, word_stem: str) -> float:
+        """The stem's weight, 0..1 (1.0: one name has it; 0.0 for an unindexed stem)."""
+        return self._idf.get(word_stem, 0.0)
+
+    def scores(
+        self, query: Sequence[tuple[str, float]], verbs: Sequence[tuple[str, float]] = ()
+    ) -> npt.NDArray[np.float64]:
+        """Per vocabulary name (in vocabulary order), unitless, >= 0.
+
+        Args:
+            query: ``(stem, weight)`` terms; each adds ``weight * idf(stem)`` to the names that have
+                the stem in a surface, ``use_weight`` times that to those with it only in their use.
+            verbs: ``(stem, weight)`` purpose verbs; full value only for a derived name word.
+
+        Each distinct stem counts once, at its largest weight (a verb term wins over a plain one).
+        """
+        plain: dict[str, float] = {}
+        for word, weight in query:
+            plain[word] = max(weight, plain.get(word, 0.0))
+        verb_terms: dict[str, float] = {}
+        for word, weight in verbs:
+            verb_terms[word] = max(weight, verb_terms.get(word, 0.0))
+            plain.pop(word, None)
+        scores = np.zeros(len(self.names))
+        for terms, named in ((plain, self._name_stems), (verb_terms, self._derived_stems)):
+            for word, weight in terms.items():
+                rows = self._postings.get(word)
+                if rows is None:
+                    continue
+                value = weight * self._idf[word]
+                for row in rows:
+                    scores[row] += value if word in named[row] else value * self.use_weight
+        return scores
 
 
 def _words(raw: Any, where: str) -> tuple[str, ...]:

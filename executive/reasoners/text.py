@@ -85,3 +85,73 @@ def parse_count(word: str) -> int | None:
     if word.isdigit():
         return int(word)
     return NUMBER_WORDS.get(word)
+
+
+# Endings, longest first; what is left must keep >= 3 letters. After an inflection ("hammering"),
+# one derivational "er" may follow ("hammer" -> "ham", as "hammers" -> "ham").
+_STEM_SUFFIXES = ("ings", "ing", "ers", "er", "ed", "ly", "es", "s", "y")
+_INFLECTIONS = ("ings", "ing", "ed", "es", "s")
+_NO_UNDOUBLE = ("ll", "ss", "zz")
+
+
+def _strip_suffix(word: str, suffixes: tuple[str, ...]) -> tuple[str, str]:
+    """``word`` without its first matching ending, and that ending (``""`` when none applies)."""
+    for suffix in suffixes:
+        if not word.endswith(suffix) or len(word) - len(suffix) < 3:
+            continue
+        if suffix in ("s", "es") and word.endswith(_KEEP):
+            return word, ""  # "glass", "bus", "tennis" keep their s
+        if suffix == "es" and not word.endswith(("ches", "shes", "xes", "sses", "zes")):
+            continue  # "shoes", "tubes": only the final s is an ending
+        return word[: -len(suffix)], suffix
+    return word, ""
+
+
+def stem(word: str) -> str:
+    """A small, deterministic English stemmer that joins a verb to its nouns and adjectives.
+
+    ``"blend"``, ``"blender"``, ``"blending"`` -> ``"blend"``; ``"knit"``, ``"knitting"``,
+    ``"knitted"`` -> ``"knit"``; ``"windy"`` -> ``"wind"``; ``"ladle"``, ``"ladling"`` -> ``"ladl"``;
+    ``"flies"`` -> ``"fly"``. Like :func:`singular` only consistency matters: instruction words and
+    vocabulary words go through the same function, so stems need not be English words.
+    """
+    word = word.lower().removesuffix("'s")
+    if word in _IRREGULAR:
+        word = _IRREGULAR[word]
+    elif word.endswith("ies") and len(word) > 4:
+        word = word[:-3] + "y"
+    word, ending = _strip_suffix(word, _STEM_SUFFIXES)
+    if ending in _INFLECTIONS and not word.endswith(_NO_UNDOUBLE):
+        word = word[:-1] if len(word) > 3 and word[-1] == word[-2] and word[-1] not in "aeiou" else word
+        word, _ = _strip_suffix(word, ("er",))
+    if len(word) > 3 and word[-1] == word[-2] and word[-1] not in "aeiou" and not word.endswith(_NO_UNDOUBLE):
+        word = word[:-1]  # "knitt" -> "knit", "cutt" -> "cut"
+    if len(word) > 4 and word.endswith("e"):
+        word = word[:-1]  # "ladle" -> "ladl", "inflate" -> "inflat"; "kite" stays
+    if len(word) > 4 and word.endswith("i"):
+        word = word[:-1]  # "smoothie" -> "smooth", as "smoothies" -> "smoothy" -> "smooth"
+    return word
+
+
+# Function words and request words that carry no clue to an object.
+STOP_WORDS = frozenset(
+    {
+        "a", "an", "the", "some", "any", "my", "his", "her", "their", "our", "your", "its", "this",
+        "that", "these", "those", "me", "him", "us", "them", "you", "it", "i", "we", "he", "she",
+        "they", "and", "or", "but", "of", "for", "to", "in", "on", "at", "by", "with", "from", "into",
+        "onto", "up", "down", "out", "off", "over", "under", "is", "are", "was", "were", "be", "been",
+        "am", "do", "does", "did", "have", "has", "had", "will", "would", "can", "could", "should",
+        "may", "might", "must", "shall", "not", "no", "so", "if", "then", "than", "as", "too", "very",
+        "just", "also", "please", "there", "here", "where", "what", "which", "who", "when", "how",
+        "find", "bring", "get", "fetch", "grab", "locate", "look", "search", "need", "needs", "want",
+        "wants", "like", "something", "anything", "thing", "things", "stuff", "one", "ones", "today",
+        "tonight", "tomorrow", "now", "soon", "let's", "i'd", "i'm", "it's", "can't", "don't", "still",
+        "back", "keep", "keeps", "make", "makes", "help", "use", "used", "using", "while", "all",
+        "each", "every", "again", "go", "going", "come", "away", "way", "well", "about", "around",
+    }
+)  # fmt: skip
+
+
+def content_stems(words: list[str] | tuple[str, ...]) -> list[str]:
+    """Stems of the content words of ``words`` (function and request words dropped), in order."""
+    return [stem(word) for word in words if word not in STOP_WORDS and not word.isdigit() and len(word) > 1]

@@ -222,3 +222,36 @@ def test_purposes_and_relative_clauses_choose_objects(
     reasoner: EmbeddedReasoner, instruction: str, targets: set[str]
 ) -> None:
     assert _names(reasoner.decompose(instruction, EMPTY)) == targets
+
+
+@pytest.mark.parametrize(
+    ("instruction", "targets"),
+    [
+        # Novel concepts (no KB context): written for these mechanisms, not taken from any eval set.
+        # A purpose verb names its instrument through a derived name word ("mix" -> mixer).
+        ("Mum wants to mix the batter for pancakes.", {"mixer"}),
+        # A bare purpose asks for one object: no second target for the same need.
+        ("The kids want to sled down the hill after lunch.", {"sled"}),
+        ("The kids want to skip in the playground during the break.", {"jump rope"}),
+        # A collective request ("the equipment", "his gear") takes the few objects that serve it.
+        ("We want to play badminton in the garden after lunch; find the equipment.",
+         {"badminton racket", "shuttlecock"}),
+        ("My nephew wants to play baseball this weekend; get his gear.", {"baseball glove", "baseball bat"}),
+    ],
+)  # fmt: skip
+def test_novel_purposes_are_grounded_by_use_and_word_stems(
+    reasoner: EmbeddedReasoner, instruction: str, targets: set[str]
+) -> None:
+    assert _names(reasoner.decompose(instruction, EMPTY)) == targets
+
+
+def test_the_lexical_bonus_favours_the_instrument_named_for_the_purpose_verb(
+    reasoner: EmbeddedReasoner,
+) -> None:
+    parsed = reasoner.parser.parse("Mum wants to mix the batter for pancakes.")
+    bonus = reasoner._lexical_bonus(parsed)
+    index = reasoner.knowledge.vocabulary.names.index
+    # "mix" -> mix*er*, mix*ing* bowl: derived name words; the cake tin shares no stem.
+    assert bonus[index("mixer")] > 0.0 and bonus[index("mixing bowl")] > 0.0
+    assert bonus[index("cake tin")] == 0.0
+    assert float(bonus.max()) <= reasoner.params.lexical_weight * reasoner.params.lexical_cap

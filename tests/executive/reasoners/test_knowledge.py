@@ -9,11 +9,12 @@ import pytest
 from executive.reasoners.knowledge import (
     KnowledgeBase,
     KnowledgeError,
+    LexicalIndex,
     Vocabulary,
     default_knowledge,
     load_knowledge,
 )
-from executive.reasoners.text import tokenize
+from executive.reasoners.text import stem, tokenize
 
 
 @pytest.fixture(scope="module")
@@ -205,3 +206,48 @@ def test_malformed_uses_name_file_and_field(tmp_path: Path, uses: str, message: 
     contexts = "contexts:\n  - {name: rain, phrases: [x], objects: [{name: umbrella}]}\n"
     with pytest.raises(KnowledgeError, match=message):
         _load(tmp_path, contexts + uses)
+
+
+def test_every_vocabulary_name_has_a_use(kb: KnowledgeBase) -> None:
+    # Purposes are matched against what objects are for, so no object may lack a use.
+    assert set(kb.uses) == set(kb.vocabulary.names)
+
+
+def test_one_name_spelled_two_ways_is_rejected() -> None:
+    with pytest.raises(
+        KnowledgeError, match=r"vocab: 'stepladder' \(stepladder\) and 'step ladder' \(ladder\)"
+    ):
+        Vocabulary.from_lines(["ladder | step ladder", "stepladder"], "vocab")
+    assert Vocabulary.from_lines(["ladder | step ladder | stepladder"]).lookup("stepladder") == "ladder"
+
+
+def _lexical_kb() -> KnowledgeBase:
+    vocabulary = Vocabulary.from_lines(
+        ["blender", "fly swatter", "kite", "food container", "tv stand", "sewing kit"]
+    )
+    uses = {"kite": "fly in the wind", "fly swatter": "kill flies", "food container": "store fruit"}
+    return KnowledgeBase(vocabulary, (), (), uses)
+
+
+def test_lexical_index_names_an_instrument_by_its_derived_verb() -> None:
+    index = LexicalIndex(_lexical_kb())
+    scores = dict(zip(index.names, index.scores([("fruit", 1.0)], verbs=[(stem("blend"), 1.5)]), strict=True))
+    assert scores["blender"] > scores["food container"] > 0.0  # the verb outweighs a shared use word
+    assert scores["kite"] == scores["tv stand"] == 0.0
+    sewing = dict(zip(index.names, index.scores([], verbs=[(stem("sew"), 1.0)]), strict=True))
+    assert sewing["sewing kit"] == pytest.approx(index.idf(stem("sew")))
+
+
+def test_lexical_index_counts_a_noun_that_echoes_the_verb_like_a_use_word() -> None:
+    index = LexicalIndex(_lexical_kb(), use_weight=0.6)
+    fly = dict(zip(index.names, index.scores([(stem("windy"), 1.0)], verbs=[("fly", 1.0)]), strict=True))
+    # "fly" in "fly swatter" is the insect, not the action: it counts no more than kite's use does.
+    assert fly["kite"] > fly["fly swatter"] > 0.0
+    assert fly["fly swatter"] == pytest.approx(0.6 * index.idf("fly"))
+
+
+def test_lexical_index_weighs_rare_stems_more() -> None:
+    index = LexicalIndex(_lexical_kb())
+    assert index.idf("blend") == pytest.approx(1.0)  # one name has it
+    assert 0.0 < index.idf("fly") < 1.0  # two names have it
+    assert index.idf("unheard") == 0.0

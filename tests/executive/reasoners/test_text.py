@@ -6,7 +6,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from executive.reasoners.text import key_of, parse_count, singular, tokenize
+from executive.reasoners.text import content_stems, key_of, parse_count, singular, stem, tokenize
 
 
 def test_tokenize_keeps_inner_apostrophes_and_hyphens() -> None:
@@ -62,3 +62,45 @@ def test_keys_are_stable(word: str) -> None:
     # Matching relies on key_of(key) == key: a singular never singularises further.
     once = key_of(["x", word])
     assert key_of(list(once)) == once
+
+
+@pytest.mark.parametrize(
+    ("words", "shared"),
+    [
+        (("blend", "blender", "blending", "blenders"), "blend"),
+        (("knit", "knitting", "knitted"), "knit"),
+        (("sew", "sewing"), "sew"),
+        (("ladle", "ladling", "ladles"), "ladl"),
+        (("wind", "windy"), "wind"),
+        (("fly", "flies"), "fly"),
+        (("inflate", "inflated", "inflating"), "inflat"),
+        (("cut", "cutter", "cutters"), "cut"),
+        (("hammer", "hammers", "hammering"), "ham"),
+        (("shoe", "shoes"), "shoe"),
+        (("smoothie", "smoothies"), "smooth"),
+    ],
+)
+def test_stem_joins_a_verb_to_its_derived_nouns(words: tuple[str, ...], shared: str) -> None:
+    assert {stem(word) for word in words} == {shared}
+
+
+@pytest.mark.parametrize(("left", "right"), [("kite", "kit"), ("glass", "gas"), ("bus", "bu"), ("bed", "b")])
+def test_stem_keeps_short_and_s_final_words_apart(left: str, right: str) -> None:
+    assert stem(left) != stem(right)
+    assert stem("tennis") == "tennis"
+    assert stem("glasses") == "glass"
+
+
+def test_content_stems_drop_function_and_request_words() -> None:
+    assert content_stems(tokenize("Find something to blend the fruit into a smoothie")) == [
+        "blend",
+        "fruit",
+        "smooth",
+    ]
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.text(alphabet="abcdefghijklmnopqrstuvwxyz", min_size=1, max_size=12))
+def test_stem_is_deterministic_and_never_longer(word: str) -> None:
+    assert stem(word) == stem(word)
+    assert len(stem(word)) <= len(word)
