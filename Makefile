@@ -12,7 +12,7 @@ export TOKENIZERS_PARALLELISM ?= false
 export HF_HUB_OFFLINE ?= 1
 export TRANSFORMERS_OFFLINE ?= 1
 
-.PHONY: install demo test lint typecheck unit bench clean
+.PHONY: install demo test lint typecheck unit bench bench-smoke clean
 
 install: $(STAMP)
 
@@ -39,7 +39,21 @@ lint: $(STAMP)
 unit: $(STAMP)
 	$(VENV)/bin/pytest -n 2 tests
 
-test: lint unit
+# The benchmark pipeline end to end (issue 8): the smoke suite, three methods, one trial, two
+# workers, checked by sim.bench_check (no episode lost, repeated or crashed; the oracle succeeds;
+# under 3 minutes). Its numbers are not results (docs/benchmark.md).
+SMOKE_OUT := runs/bench-smoke
+SMOKE_METHODS := vlnav,frontier,oracle
+
+bench-smoke: $(STAMP)
+	rm -rf $(SMOKE_OUT)
+	started=$$(date +%s); \
+	$(VENV)/bin/vlnav bench smoke --methods $(SMOKE_METHODS) --trials 1 --workers 2 --no-progress \
+		--out $(SMOKE_OUT) && \
+	$(PY) -m sim.bench_check $(SMOKE_OUT) --suites smoke --methods $(SMOKE_METHODS) --trials 1 \
+		--must-succeed oracle --started $$started --max-wall-s 180
+
+test: lint unit bench-smoke
 
 bench: $(STAMP)
 	mkdir -p runs/bench

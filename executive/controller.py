@@ -15,6 +15,10 @@ still unreported when its budget runs out is *given up*: a ``target_given_up`` e
 a running subtask that serves only given-up targets is preempted (and replanned), later plans are
 compiled without the work for given-up targets, and the mission goes on with the others. It ends
 when every target is reported or given up: FAILED with cause ``timeout`` if any was given up.
+
+A candidate the robot fails to reach or report ``max_go_to_failures`` times for one target is
+rejected for that target (a ``candidate_dropped`` event): the planner then explores on instead of
+sending the robot back to the same node until the deadline.
 """
 
 from __future__ import annotations
@@ -45,7 +49,7 @@ from executive.plan import (
 )
 from executive.planner import TaskPlanner
 from executive.reasoners.protocol import Candidate
-from memory.scene_graph import ObjectNode
+from memory.scene_graph import ObjectNode, ObjectStatus
 from skills.verification import CandidateView, TargetLike
 from trees.actions.hold_position import HoldPosition
 from trees.actions.select_frontier_goal import FrontierPolicy
@@ -79,6 +83,9 @@ class ControllerParams:
         target_budgets_s: per-target time budgets, ``(name, seconds)`` pairs: a plan target whose
             name or one of whose prompts is ``name`` (case- and space-insensitive) and that is not
             reported ``seconds`` of mission time after the start is given up (module docstring).
+        max_go_to_failures: a candidate whose ``go_to`` for one target failed this many times
+            (no path, no view of it, no report) is rejected for that target, so the planner
+            moves on instead of sending the robot back to it until the deadline.
     """
 
     sim_latency_s: float | None = 1.0
@@ -87,6 +94,7 @@ class ControllerParams:
     exhausted_holds: int = 2
     hold_s: float = 3.0
     target_budgets_s: tuple[tuple[str, float], ...] = ()
+    max_go_to_failures: int = 3
 
 
 class PlannerVerifier:
@@ -160,6 +168,8 @@ class PlanController:
         """Given-up target name -> mission seconds after the start when it was given up."""
         self.unmatched_budgets: list[str] = []
         """Budget names that matched no target of the first plan."""
+        self.go_to_failures: dict[tuple[str, str], int] = {}
+        """``(target, node id)`` -> failed ``go_to`` subtasks so far."""
         self._t0 = 0.0
 
     # --- MissionController -------------------------------------------------------------------
@@ -190,6 +200,8 @@ class PlanController:
             reason = "the time budget of its targets ran out" if given_up else _deepest_feedback(current)
             event = SubtaskEvent(subtask=self.subtask, outcome=outcome, reason=reason[:500])
             ctx.emit("subtask_ended", kind=self.subtask.kind, outcome=outcome, reason=reason)
+            if isinstance(self.subtask, GoToTask) and ended and outcome == "failed":
+                self._count_go_to_failure(self.subtask, reason)
             if self.replans >= self.params.max_replans:
                 ctx.emit("replan_limit", replans=self.replans)
                 return MissionVerdict(MissionOutcome.FAILED, "reasoner_failure")
@@ -337,6 +349,29 @@ class PlanController:
         self.swaps += 1
         self._write(self.ctx.keys.subtask, subtask)
         self.ctx.emit("subtree_swapped", old=old, new=subtree.name)
+
+    def _count_go_to_failure(self, subtask: GoToTask, reason: str) -> None:
+        """Count a failed ``go_to``; at the limit reject its node for that target (module docstring)."""
+        key = (subtask.target, subtask.node_id)
+        failures = self.go_to_failures.get(key, 0) + 1
+        self.go_to_failures[key] = failures
+        if failures < self.params.max_go_to_failures:
+            return
+        graph = self.ctx.need_semantic().graph
+        try:
+            node = graph.object(subtask.node_id)
+        except KeyError:
+            return
+        if node.status == ObjectStatus.REPORTED or subtask.target in node.rejected_for:
+            return
+        graph.set_status(subtask.node_id, ObjectStatus.REJECTED, target=subtask.target)
+        self.ctx.emit(
+            "candidate_dropped",
+            target=subtask.target,
+            node=subtask.node_id,
+            failures=failures,
+            reason=reason[:200],
+        )
 
     def _outstanding(self) -> list[Target]:
         """The plan's targets neither reported nor given up."""

@@ -19,6 +19,14 @@ from sim.tasks import EpisodeSpec
 
 RUNS_ENV = "VLNAV_BENCH_RUNS"
 
+BENCH_TICK_HZ = 5.0
+"""The tree's tick rate in benchmark episodes, Hz of simulated time (the same for every method).
+
+Half the 10 Hz of ``vlnav run``: the robot's path following and collision checks run at the
+simulator's 20 Hz physics rate either way, the tick only decides; at 1 m/s a decision comes
+every 0.2 m. It halves the cost of a simulated second (see docs/benchmark.md).
+"""
+
 
 def run_episode(spec: EpisodeSpec, method: str, trial: int, seed: int) -> dict[str, Any]:
     """Run ``spec`` with ``method`` (trial ``trial``, seed ``seed``) and return its EPISODE record."""
@@ -41,6 +49,7 @@ def run_episode(spec: EpisodeSpec, method: str, trial: int, seed: int) -> dict[s
             suite=spec.suite,
             episode=spec.episode_id,
             trial=trial,
+            tick_hz=BENCH_TICK_HZ,
         )
         record = run_in_simulation(config).record.to_json()
         record["scene"] = spec.scene_name

@@ -7,8 +7,12 @@
 | `vlnav-no-curiosity` | reasoner      | S_VL only                        | yes       | reasoner     |
 | `vlfm`               | literal nouns | value map                        | no        | none (*)     |
 | `frontier`           | literal nouns | closest frontier                 | no        | none (*)     |
+| `oracle`             | ground truth  | none: drives the shortest tour   | —         | known node   |
 
 (*) report on detection: the most confident candidate is taken without a check.
+
+The ``oracle`` knows the targets and their positions (``executive.oracle``): the upper bound,
+limited only by planning through a map it has not seen yet, driving and the time limit.
 
 Every method uses the same simulator, detector, seeds and limits.
 """
@@ -36,6 +40,7 @@ class MethodSpec:
             the highest-confidence candidate is taken (report on detection).
         candidate: when a detection stops exploration.
         value_map: the method keeps a VLFM value map.
+        oracle: targets and their positions come from the ground truth (simulation only).
     """
 
     name: str
@@ -46,6 +51,7 @@ class MethodSpec:
     verify_with_reasoner: bool = True
     candidate: CandidateParams = field(default_factory=CandidateParams)
     value_map: bool = False
+    oracle: bool = False
 
 
 _REPORT_ON_DETECTION = CandidateParams(min_confidence=0.5, strong_confidence=0.5, need_caption=False)
@@ -75,6 +81,9 @@ METHODS: dict[str, MethodSpec] = {
         policy="closest",
         verify_with_reasoner=False,
         candidate=_REPORT_ON_DETECTION,
+    ),
+    "oracle": MethodSpec(
+        "oracle", literal_targets=False, policy="closest", candidate=_REPORT_ON_DETECTION, oracle=True
     ),
 }
 

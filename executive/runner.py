@@ -32,6 +32,7 @@ from executive.episode import EpisodeRecord, max_time_usage_ratio
 from executive.keep_out import KeepOutPlanner, KeepOutZone
 from executive.methods import METHODS, MethodSpec, get_method
 from executive.mission import MissionExecutive, MissionLimits, MissionOutcome, MissionResult, TickObserver
+from executive.oracle import oracle_reasoner
 from executive.planner import TaskPlanner
 from executive.reasoners.backends import KINDS as REASONER_KINDS
 from executive.reasoners.protocol import Reasoner
@@ -205,8 +206,13 @@ def run_in_simulation(config: SimRunConfig, hooks: RunHooks | None = None) -> Si
         grid = OccupancyGrid.from_bounds(scene.bounds, config.resolution_m, margin_m=2.0)
         # Plan with a margin over the footprint: pure pursuit cuts corners, and a path that grazes
         # the inflated obstacles scrapes walls and door jambs.
+        # The oracle knows where the targets are before it has seen the way: it plans through
+        # unknown space (every other method plans on what it has mapped).
+        oracle_method = bool(config.instruction) and get_method(config.method).oracle
         planner: PathPlanner = VisibilityGraphPlanner(
-            PlannerParams(robot_radius_m=radius + PLANNING_MARGIN_M, goal_snap_radius_m=1.0)
+            PlannerParams(
+                robot_radius_m=radius + PLANNING_MARGIN_M, goal_snap_radius_m=1.0, attempt_unknown=oracle_method
+            )
         )
         if config.keep_out:
             planner = KeepOutPlanner(planner, config.keep_out)
@@ -251,7 +257,12 @@ def run_in_simulation(config: SimRunConfig, hooks: RunHooks | None = None) -> Si
         if config.instruction:
             method = get_method(config.method)
             ctx.semantic = _semantic_memory(scene, grid, config, folder, method)
-            task_planner = _task_planner(method, config, hooks.reasoner)
+            reasoner = hooks.reasoner
+            if method.oracle:
+                # The known nodes are placed even when a replay supplies the answers: they name them.
+                oracle = oracle_reasoner(scene, config.targets, config.success_radius_m, ctx.semantic.graph)
+                reasoner = reasoner or oracle
+            task_planner = _task_planner(method, config, reasoner)
             root, controller = build_plan_mission(
                 ctx,
                 config.instruction,

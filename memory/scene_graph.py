@@ -32,6 +32,7 @@ import math
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from enum import StrEnum
+from functools import lru_cache
 from typing import Any
 
 import networkx as nx
@@ -41,6 +42,12 @@ import numpy.typing as npt
 from memory.rooms import UNLABELLED_ROOM, RoomLabeller, RoomSegmentation, label_rooms, match_rooms
 from memory.types import Pose2D
 from skills.perception import Detection
+
+KNOWN_OBJECT_WEIGHT = 1.0e6
+"""Default weight of a known object's position against observations (each weighs its confidence)."""
+
+_SIMILARITY_MEMO_SIZE = 65536
+"""Label pairs whose similarity a graph remembers before it starts over (count)."""
 
 logger = logging.getLogger(__name__)
 
@@ -262,6 +269,7 @@ class SceneGraph:
     ) -> None:
         self.params = params if params is not None else SceneGraphParams()
         self.similarity: LabelSimilarity = similarity if similarity is not None else substring_similarity
+        self._similarity_memo: dict[tuple[str, str], float] = {}
         self._graph = nx.DiGraph()
         self._next_object = 1
         self._next_room = 1
@@ -452,6 +460,56 @@ class SceneGraph:
             self._update_room_edge(node_id)
             self._update_relations(node_id)
         return touched
+
+    def add_known_object(
+        self,
+        label: str,
+        centroid: tuple[float, float, float],
+        caption: str = "",
+        confidence: float = 1.0,
+        weight: float = KNOWN_OBJECT_WEIGHT,
+    ) -> str:
+        """Add an object known before it is seen (a prior map, the benchmark's ``oracle``).
+
+        Args:
+            label: its name; also its one prompt, scored ``confidence``.
+            centroid: ``(x, y, z)`` map frame, metres.
+            caption: its description, as a close-up caption would give it.
+            confidence: 0..1.
+            weight: the weight of the known position against later observations merged into the
+                node (each weighs its confidence); the default keeps the known position.
+
+        Returns:
+            The new node's id.
+
+        Raises:
+            ValueError: an empty label, a confidence outside 0..1 or a non-positive weight.
+        """
+        if not label.strip():
+            raise ValueError("add_known_object: the label is empty")
+        if not 0.0 <= confidence <= 1.0 or not weight > 0.0:
+            raise ValueError(
+                f"add_known_object: need confidence in 0..1 and weight > 0, got {confidence}, {weight}"
+            )
+        node_id = f"obj_{self._next_object}"
+        self._next_object += 1
+        x, y, z = (float(v) for v in centroid)
+        node = ObjectNode(
+            node_id=node_id,
+            label=label,
+            centroid=(x, y, z),
+            confidence=float(confidence),
+            best_pose=Pose2D(x, y, 0.0),
+            observations=0,
+            caption=caption,
+            prompt_scores={label: float(confidence)},
+            weight=float(weight),
+            caption_score=float(confidence) if caption else 0.0,
+        )
+        self._graph.add_node(node_id, kind="object", node=node)
+        self._update_room_edge(node_id)
+        self._update_relations(node_id)
+        return node_id
 
     def set_status(self, node_id: str, status: ObjectStatus | str, target: str | None = None) -> ObjectNode:
         """Set the lifecycle status of an object node.
@@ -718,10 +776,21 @@ class SceneGraph:
                 best = max(best, exact)
                 continue
             for seen, score in node.prompt_scores.items():
-                sim = self.similarity(prompt, seen)
+                sim = self._similar(prompt, seen)
                 if sim >= self.params.min_label_similarity:
                     best = max(best, score * sim)
         return best
+
+    def _similar(self, a: str, b: str) -> float:
+        """``self.similarity(a, b)``, memoised: label similarities are pure and asked every tick."""
+        key = (a, b)
+        value = self._similarity_memo.get(key)
+        if value is None:
+            if len(self._similarity_memo) >= _SIMILARITY_MEMO_SIZE:
+                self._similarity_memo.clear()
+            value = self.similarity(a, b)
+            self._similarity_memo[key] = value
+        return value
 
     def _describes(self, phrase: str, node: ObjectNode) -> bool:
         """Whether ``phrase`` (``"black table"``) fits the node's label, caption and colour.
@@ -760,7 +829,7 @@ class SceneGraph:
             distance = math.hypot(node.centroid[0] - x, node.centroid[1] - y)
             if distance > self.params.merge_radius_m:
                 continue
-            sim = max(self.similarity(p, q) for p in obs.prompts for q in node.prompt_scores)
+            sim = max(self._similar(p, q) for p in obs.prompts for q in node.prompt_scores)
             if sim < self.params.min_label_similarity:
                 continue
             key = (-sim, distance, node.node_id)
@@ -872,6 +941,7 @@ class SceneGraph:
 # ---------------------------------------------------------------------- helpers
 
 
+@lru_cache(maxsize=65536)
 def _normalise(text: str) -> str:
     return " ".join(text.lower().split())
 

@@ -417,6 +417,37 @@ def target_cell(
     return None
 
 
+@dataclass(frozen=True)
+class TourStop:
+    """One stop of the shortest tour: the target, the instance chosen for it, where it is reached.
+
+    Attributes:
+        target: the target name as the episode gives it.
+        object_id: the scene object visited for it.
+        object_xy: that object's position, map frame, metres.
+        reach_xy: the reachable cell centre the tour reaches it at (within the success radius, in
+            sight of the object), map frame, metres.
+    """
+
+    target: str
+    object_id: str
+    object_xy: tuple[float, float]
+    reach_xy: tuple[float, float]
+
+
+@dataclass(frozen=True)
+class Tour:
+    """The shortest tour from the start through one instance of each target.
+
+    Attributes:
+        length_m: its length, metres.
+        stops: the stops in visiting order.
+    """
+
+    length_m: float
+    stops: tuple[TourStop, ...]
+
+
 def shortest_tour_m(
     scene: Scene, targets: Sequence[str], success_radius_m: float, params: JudgeParams | None = None
 ) -> float | None:
@@ -433,6 +464,18 @@ def shortest_tour_m(
         The length in metres, or ``None`` when a target has no instance that can be reported from a
         reachable cell, or the start is not free (logged).
     """
+    tour = shortest_tour(scene, targets, success_radius_m, params)
+    return None if tour is None else tour.length_m
+
+
+def shortest_tour(
+    scene: Scene, targets: Sequence[str], success_radius_m: float, params: JudgeParams | None = None
+) -> Tour | None:
+    """The tour of :func:`shortest_tour_m` with its stops (the ``oracle`` method drives it).
+
+    Returns:
+        The tour, or ``None`` when it does not exist (see :func:`shortest_tour_m`).
+    """
     params = params or JudgeParams()
     try:
         return _shortest_tour_cached(scene, tuple(targets), float(success_radius_m), params)
@@ -444,12 +487,14 @@ def shortest_tour_m(
 @functools.lru_cache(maxsize=256)
 def _shortest_tour_cached(
     scene: Scene, targets: tuple[str, ...], success_radius_m: float, params: JudgeParams
-) -> float | None:
+) -> Tour | None:
     graph = _reach_graph(scene, params.grid_resolution_m, params.robot_radius_m)
     sight = sight_raster(scene, params.sight_resolution_m)
     start_rc = cell_of(scene.start[0], scene.start[1], graph.origin, graph.resolution)
     nodes = [graph.node(*start_rc)]
+    stops: list[TourStop | None] = [None]  # per position in `nodes`: the stop it stands for
     groups: list[list[int]] = []  # per target: positions in `nodes` of its instances
+    res = graph.resolution
     for target in targets:
         group = []
         for obj in objects_matching(scene, target):
@@ -457,35 +502,67 @@ def _shortest_tour_cached(
             if rc is not None:
                 group.append(len(nodes))
                 nodes.append(graph.node(*rc))
+                reach = (graph.origin[0] + (rc[1] + 0.5) * res, graph.origin[1] + (rc[0] + 0.5) * res)
+                stops.append(TourStop(target, obj.id, (obj.position[0], obj.position[1]), reach))
         if not group:
             return None
         groups.append(group)
     dist = csgraph.dijkstra(graph.graph, directed=False, indices=nodes)[:, nodes]
-    best = _held_karp(dist, groups)
-    return None if not math.isfinite(best) else best
+    best, order = _held_karp(dist, groups)
+    if not math.isfinite(best):
+        return None
+    chosen = [stops[node] for node in order]
+    return Tour(best, tuple(stop for stop in chosen if stop is not None))
 
 
-def _held_karp(dist: npt.NDArray[np.float64], groups: Sequence[Sequence[int]]) -> float:
-    """Shortest open path from node 0 visiting one node of every group (exact, exponential in groups)."""
+def _held_karp(dist: npt.NDArray[np.float64], groups: Sequence[Sequence[int]]) -> tuple[float, list[int]]:
+    """Shortest open path from node 0 visiting one node of every group (exact, exponential in groups).
+
+    Returns:
+        Its length (``inf`` when there is none) and the visited nodes in order (node 0 excluded).
+    """
     k = len(groups)
-    # cost[(mask, node)]: shortest path from 0 that covers the groups in `mask` and ends at `node`.
+    # cost[(mask, node)]: shortest path from 0 that covers the groups in `mask` and ends at `node`;
+    # parent[(mask, node)]: the node before it on that path (-1: it follows node 0).
     cost: dict[tuple[int, int], float] = {}
+    parent: dict[tuple[int, int], int] = {}
     for g, group in enumerate(groups):
         for node in group:
             cost[(1 << g, node)] = float(dist[0, node])
+            parent[(1 << g, node)] = -1
     for size in range(2, k + 1):
         for combo in itertools.combinations(range(k), size):
             mask = sum(1 << g for g in combo)
             for g in combo:
                 rest = mask & ~(1 << g)
                 for node in groups[g]:
-                    cost[(mask, node)] = min(
-                        (cost[(rest, prev)] + float(dist[prev, node])
-                         for h in combo if h != g for prev in groups[h] if (rest, prev) in cost),
-                        default=math.inf,
-                    )
+                    best, before = math.inf, -1
+                    for h in combo:
+                        if h == g:
+                            continue
+                        for prev in groups[h]:
+                            if (rest, prev) in cost:
+                                value = cost[(rest, prev)] + float(dist[prev, node])
+                                if value < best:
+                                    best, before = value, prev
+                    cost[(mask, node)] = best
+                    parent[(mask, node)] = before
     full = (1 << k) - 1
-    return min((value for (mask, _), value in cost.items() if mask == full), default=math.inf)
+    ends = [(value, node) for (mask, node), value in cost.items() if mask == full]
+    if not ends:
+        return math.inf, []
+    length, node = min(ends)
+    if not math.isfinite(length):
+        return math.inf, []
+    order: list[int] = []
+    mask = full
+    group_of = {n: g for g, group in enumerate(groups) for n in group}
+    while node != -1:
+        order.append(node)
+        before = parent[(mask, node)]
+        mask &= ~(1 << group_of[node])
+        node = before
+    return length, order[::-1]
 
 
 __all__ = [
@@ -494,7 +571,11 @@ __all__ = [
     "Judgement",
     "Report",
     "SightRaster",
+    "Tour",
+    "TourStop",
     "episode_shortest_path_m",
     "judge_episode",
+    "shortest_tour",
+    "shortest_tour_m",
     "sight_raster",
 ]

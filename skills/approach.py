@@ -24,24 +24,35 @@ class ApproachParams:
         clearance_m: known-free margin around the standing spot (the robot's radius), metres.
         object_radius_m: occupied cells this close to the object's centre are the object itself and
             do not block the line of sight, metres.
+        sight_margin_m: the line of sight must pass at least this far from any other occupied
+            cell, metres: a line that grazes a door jamb on the robot's map may cross it in the
+            world (map cells are coarse and walls are thin).
     """
 
     min_distance_m: float = 0.5
     max_distance_m: float = 1.1
     clearance_m: float = 0.3
     object_radius_m: float = 0.35
+    sight_margin_m: float = 0.1
 
     def __post_init__(self) -> None:
         if not 0.0 <= self.min_distance_m < self.max_distance_m:
             raise ValueError("need 0 <= min_distance_m < max_distance_m (metres)")
-        if self.clearance_m < 0.0:
-            raise ValueError(f"clearance_m must be >= 0 m, got {self.clearance_m}")
+        if self.clearance_m < 0.0 or self.sight_margin_m < 0.0:
+            raise ValueError(
+                f"clearance_m and sight_margin_m must be >= 0 m, got {self.clearance_m}, {self.sight_margin_m}"
+            )
 
 
 def line_of_sight(
-    state: npt.NDArray[np.int8], a_rc: npt.ArrayLike, b_rc: npt.ArrayLike, ignore_near_b_cells: float = 0.0
+    state: npt.NDArray[np.int8],
+    a_rc: npt.ArrayLike,
+    b_rc: npt.ArrayLike,
+    ignore_near_b_cells: float = 0.0,
+    margin_cells: int = 0,
 ) -> bool:
-    """True when no OCCUPIED cell lies on the segment between two cells.
+    """True when no OCCUPIED cell lies on the segment between two cells (or within ``margin_cells``
+    of it, Chebyshev distance).
 
     The end cells are excluded, and so are cells within ``ignore_near_b_cells`` of ``b`` (the
     target object's own footprint).
@@ -53,8 +64,16 @@ def line_of_sight(
         return True
     ts = np.linspace(0.0, 1.0, steps)[1:-1]
     cells = np.rint(a[None, :] + ts[:, None] * (b - a)[None, :]).astype(np.int64)
+    h, w = state.shape
+    m = max(int(margin_cells), 0)
+    span = np.arange(-m, m + 1, dtype=np.int64)
+    offsets = np.array([(dr, dc) for dr in span for dc in span], dtype=np.int64)
+    cells = np.unique((cells[:, None, :] + offsets[None, :, :]).reshape(-1, 2), axis=0)
+    inside = (cells[:, 0] >= 0) & (cells[:, 0] < h) & (cells[:, 1] >= 0) & (cells[:, 1] < w)
+    cells = cells[inside]
     far = np.hypot(*(cells - b[None, :]).T) > max(ignore_near_b_cells, 0.5)
-    cells = cells[far]
+    start = np.abs(cells - a[None, :]).max(axis=1) >= 1
+    cells = cells[far & start]
     return not bool((state[cells[:, 0], cells[:, 1]] == OCCUPIED).any())
 
 
@@ -95,7 +114,13 @@ def approach_point(
         i, j = np.unravel_index(flat, ok.shape)
         if not ok[i, j]:
             break
-        if line_of_sight(state, (rows[i, j], cols[i, j]), target_rc, p.object_radius_m / resolution):
+        if line_of_sight(
+            state,
+            (rows[i, j], cols[i, j]),
+            target_rc,
+            p.object_radius_m / resolution,
+            int(np.ceil(p.sight_margin_m / resolution - 1e-9)),
+        ):
             return (float(xs[i, j]), float(ys[i, j]))
     return None
 

@@ -459,3 +459,38 @@ def test_exhausted_exploration_first_holds_so_the_cameras_can_look(make_ctx) -> 
     swaps = [data["new"] for _, data in mission.named("subtree_swapped")]
     assert "LookAround" in swaps
     assert len(mission.named("exploration_exhausted")) == 1
+
+
+class NoPathNear(StraightLinePlanner):
+    """Every goal within ``radius_m`` of ``xy`` fails with NO_PATH."""
+
+    def __init__(self, xy, radius_m):
+        super().__init__()
+        self.xy, self.radius_m = xy, radius_m
+
+    def plan(self, start_xy, goal_xy, attempt_unknown=None):
+        if np.hypot(goal_xy[0] - self.xy[0], goal_xy[1] - self.xy[1]) <= self.radius_m:
+            self.unreachable.add((round(float(goal_xy[0]), 3), round(float(goal_xy[1]), 3)))
+        return super().plan(start_xy, goal_xy, attempt_unknown)
+
+
+def test_a_candidate_that_keeps_failing_its_go_to_is_dropped_for_that_target(make_ctx) -> None:
+    reasoner = ScriptedReasoner(
+        decompose=[GO_TO], replan=[GO_TO, GO_TO, EXPLORE, EXPLORE], verify=[PICK_OBJ_1] * 3
+    )
+    params = ControllerParams(sim_latency_s=1.0, max_go_to_failures=3)
+    mission = Mission(make_ctx, reasoner, params, start=False)
+    mission.ctx.planner = NoPathNear((4.0, 1.05), 1.5)
+    node = mission.add_node("umbrella", 0.9, (4.0, 1.05), caption="navy umbrella")
+    mission.controller.start(mission.tree, mission.ctx)
+    mission.run(max_ticks=60)
+    failed = [d for e, d in mission.named("subtask_ended") if d["kind"] == "go_to" and d["outcome"] == "failed"]
+    assert len(failed) == 3
+    [(_, dropped)] = mission.named("candidate_dropped")
+    assert (dropped["target"], dropped["node"], dropped["failures"]) == ("umbrella", node, 3)
+    assert "NO_PATH" in dropped["reason"]
+    graph_node = mission.ctx.semantic.graph.object(node)
+    assert graph_node.status == ObjectStatus.REJECTED and graph_node.rejected_for == ("umbrella",)
+    # The planner no longer sees it as the umbrella's candidate, so it explores on.
+    assert mission.controller.candidate_for([UMBRELLA]) is None
+    assert mission.controller.go_to_failures == {("umbrella", node): 3}

@@ -4,7 +4,7 @@ import json
 
 import yaml
 
-from executive.episodes import RUNS_ENV, run_episode
+from executive.episodes import BENCH_TICK_HZ, RUNS_ENV, run_episode
 from sim.tasks import EpisodeSpec
 
 SCENE = {
@@ -46,3 +46,11 @@ def test_run_episode_returns_the_record_and_keeps_run_folders_only_when_asked(tm
     monkeypatch.setenv(RUNS_ENV, str(runs))
     run_episode(_spec(tmp_path), "frontier", 1, 7)
     assert (runs / "adhoc" / "rain" / "frontier" / "trial1" / "episode.json").exists()
+
+
+def test_benchmark_episodes_tick_at_the_bench_rate(tmp_path, monkeypatch) -> None:
+    runs = tmp_path / "runs"
+    monkeypatch.setenv(RUNS_ENV, str(runs))
+    run_episode(_spec(tmp_path), "frontier", 0, 3)
+    config = json.loads((runs / "adhoc" / "rain" / "frontier" / "trial0" / "run.json").read_text())
+    assert config["tick_hz"] == BENCH_TICK_HZ == 5.0

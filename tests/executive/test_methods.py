@@ -11,7 +11,7 @@ from trees.conditions.is_candidate_found import CandidateParams
 
 
 def test_the_design_method_names_with_instructions() -> None:
-    assert list(METHODS) == ["vlnav", "vlnav-no-ibtp", "vlnav-no-curiosity", "vlfm", "frontier"]
+    assert list(METHODS) == ["vlnav", "vlnav-no-ibtp", "vlnav-no-curiosity", "vlfm", "frontier", "oracle"]
     assert all(spec.name == name for name, spec in METHODS.items())
 
 
@@ -58,3 +58,9 @@ def test_a_method_is_immutable() -> None:
     with pytest.raises(dataclasses.FrozenInstanceError):
         get_method("vlnav").policy = "closest"  # type: ignore[misc]
     assert isinstance(get_method("frontier"), MethodSpec)
+
+
+def test_only_the_oracle_knows_the_ground_truth() -> None:
+    assert [name for name, spec in METHODS.items() if spec.oracle] == ["oracle"]
+    oracle = get_method("oracle")
+    assert not oracle.literal_targets and not oracle.value_map

@@ -147,3 +147,28 @@ def test_instruction_mission_finds_reports_and_replays_the_same(tmp_path) -> Non
     first.pop("wall_s")
     second.pop("wall_s")
     assert first == second
+
+
+def test_the_oracle_drives_to_the_known_target_through_unmapped_space(tmp_path) -> None:
+    scene = tmp_path / "hall_and_study.yaml"
+    scene.write_text(yaml.safe_dump(RAIN_SCENE))
+    config = SimRunConfig(
+        scene=str(scene),
+        instruction=RAIN,
+        targets=("umbrella",),
+        method="oracle",
+        viz="none",
+        out=tmp_path / "oracle",
+        time_limit_s=120.0,
+        seed=1,
+    )
+    record = run_in_simulation(config).record
+    assert record.success and record.extra["matched"] == {"umbrella": "umbrella_1"}, record.extra
+    assert record.extra["targets"] == ["umbrella"]
+    events = [json.loads(line) for line in (tmp_path / "oracle" / "events.jsonl").read_text().splitlines()]
+    # Its first plan is already the go-to: it never plans to explore for a target it knows.
+    plans = [e for e in events if e["event"] == "plan"]
+    assert plans and all(p["subtasks"] in ([], ["go_to(umbrella, obj_1)"]) for p in plans), plans
+    # Near the tour's length: it goes straight there (door at x = 4, 1.5..2.7 m).
+    assert record.shortest_path_m is not None
+    assert record.path_length_m <= 1.5 * record.shortest_path_m + 1.0

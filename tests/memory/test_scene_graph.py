@@ -454,3 +454,26 @@ def test_drawing_gives_positions_labels_status_colours_and_edges() -> None:
     assert math.dist(segments[on_index, 0], segments[on_index, 1]) == pytest.approx(
         math.dist((2.1, 2.1, 0.9), (2.0, 2.0, 0.4))
     )
+
+
+def test_a_known_object_is_a_node_that_keeps_its_position_when_seen() -> None:
+    graph = SceneGraph()
+    node_id = graph.add_known_object("umbrella", (2.0, 1.0, 0.5), caption="a black umbrella")
+    node = graph.object(node_id)
+    assert (node.label, node.confidence, node.observations, node.caption) == (
+        "umbrella", 1.0, 0, "a black umbrella"
+    )
+    assert graph.relevance(node_id, "umbrella") == pytest.approx(1.0)
+    # A later detection joins the node, but the known position outweighs it.
+    [touched] = graph.integrate([det("umbrella", 0.7, (2.3, 1.2, 0.5))], Pose2D(0.0, 0.0, 0.0))
+    assert touched == node_id
+    merged = graph.object(node_id)
+    assert merged.observations == 1
+    assert merged.centroid[0] == pytest.approx(2.0, abs=1e-5)
+    assert merged.centroid[1] == pytest.approx(1.0, abs=1e-5)
+
+
+@pytest.mark.parametrize(("label", "confidence", "weight"), [(" ", 1.0, 1.0), ("cup", 1.5, 1.0), ("cup", 0.5, 0.0)])
+def test_a_known_object_rejects_bad_arguments(label: str, confidence: float, weight: float) -> None:
+    with pytest.raises(ValueError, match="add_known_object"):
+        SceneGraph().add_known_object(label, (0.0, 0.0, 0.0), confidence=confidence, weight=weight)

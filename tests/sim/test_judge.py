@@ -14,6 +14,7 @@ from sim.judge import (
     Report,
     episode_shortest_path_m,
     judge_episode,
+    shortest_tour,
     shortest_tour_m,
     sight_raster,
 )
@@ -243,6 +244,25 @@ POINT_ROBOT = JudgeParams(robot_radius_m=0.0)
 def test_shortest_tour_tries_orders_and_instances(targets: tuple[str, ...], metres: float) -> None:
     field = scene_from_dict(FIELD, source="field.yaml")
     assert shortest_tour_m(field, targets, 1.5, POINT_ROBOT) == pytest.approx(metres, abs=1e-9)
+
+
+@pytest.mark.parametrize(
+    ("targets", "visits"),
+    [
+        (("far", "near"), ["near_1", "far_1"]),  # the order is the tour's, not the targets'
+        (("near", "crate"), ["crate_2", "near_1"]),  # the crate on the way, not crate_1
+        (("crate",), ["crate_2"]),
+    ],
+)
+def test_shortest_tour_gives_its_stops_in_visiting_order(targets: tuple[str, ...], visits: list[str]) -> None:
+    field = scene_from_dict(FIELD, source="field.yaml")
+    tour = shortest_tour(field, targets, 1.5, POINT_ROBOT)
+    assert tour is not None
+    assert [stop.object_id for stop in tour.stops] == visits
+    assert tour.length_m == shortest_tour_m(field, targets, 1.5, POINT_ROBOT)
+    for stop in tour.stops:
+        assert math.dist(stop.reach_xy, stop.object_xy) <= 1.5
+        assert stop.target in targets
 
 
 def test_shortest_tour_goes_around_a_wall() -> None:

@@ -45,7 +45,7 @@ def _good() -> dict[str, Any]:
 
 
 def test_builtin_suite_names() -> None:
-    assert builtin_suite_names() == ["real-world", "tiamat-indoor", "tiamat-outdoor"]
+    assert builtin_suite_names() == ["real-world", "smoke", "tiamat-indoor", "tiamat-outdoor"]
 
 
 @pytest.mark.parametrize(

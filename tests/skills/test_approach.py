@@ -42,3 +42,12 @@ def test_a_wall_between_forces_the_far_side_and_unknown_space_is_never_chosen() 
 def test_bad_params_are_rejected() -> None:
     with pytest.raises(ValueError):
         ApproachParams(min_distance_m=1.0, max_distance_m=0.5)
+
+
+def test_a_line_that_grazes_an_occupied_cell_is_blocked_with_a_margin() -> None:
+    state = np.zeros((20, 40), dtype=np.int8)
+    state[11, 15] = OCCUPIED  # one cell beside the line along row 10
+    assert line_of_sight(state, (10, 5), (10, 30))
+    assert not line_of_sight(state, (10, 5), (10, 30), margin_cells=1)
+    # The object's own footprint stays exempt, margin or not.
+    assert line_of_sight(state, (10, 5), (10, 16), ignore_near_b_cells=2.0, margin_cells=1)

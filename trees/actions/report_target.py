@@ -6,6 +6,7 @@ import math
 
 from py_trees.common import Status
 
+from skills.approach import ApproachParams, line_of_sight
 from skills.verification import VerificationResult
 from trees.base import MissionBehaviour
 from trees.context import MissionContext
@@ -16,21 +17,32 @@ class ReportTarget(MissionBehaviour):
     """Record a :class:`TargetReport` for ``target_name`` on the verified node, mark the node
     *reported*, emit a ``target_reported`` event. SUCCESS; FAILURE when nothing is verified.
 
-    The robot must stand within ``report_radius_m`` of the object's estimated position (it may
-    only report what it is next to); otherwise FAILURE and nothing is reported.
+    The robot must stand within ``report_radius_m`` of the object's estimated position and see it
+    on its own map (:func:`skills.approach.line_of_sight`: no occupied cell between them, outside
+    the object's footprint; a goal snapped behind a wall does not count); otherwise FAILURE and
+    nothing is reported. The approach point was chosen with a wider sight margin, so standing
+    near it passes.
 
     Args:
         ctx: the mission context.
         target_name: the plan's name of the target.
         report_radius_m: the farthest the robot may stand from the object to report it, metres.
+        sight: the object footprint and sight margin of the line-of-sight check (default: the
+            approach's footprint, no margin).
     """
 
     def __init__(
-        self, ctx: MissionContext, target_name: str, report_radius_m: float = 1.3, name: str | None = None
+        self,
+        ctx: MissionContext,
+        target_name: str,
+        report_radius_m: float = 1.3,
+        name: str | None = None,
+        sight: ApproachParams | None = None,
     ) -> None:
         super().__init__(name or f"ReportTarget:{target_name}", ctx, reads=(ctx.keys.verified,))
         self.target_name = target_name
         self.report_radius_m = report_radius_m
+        self.sight = sight or ApproachParams(sight_margin_m=0.0)
 
     def update(self) -> Status:
         """Report once."""
@@ -44,6 +56,9 @@ class ReportTarget(MissionBehaviour):
         distance = math.hypot(node.centroid[0] - pose.x, node.centroid[1] - pose.y)
         if distance > self.report_radius_m:
             self.feedback_message = f"{distance:.1f} m from {node.label}: too far to report"
+            return Status.FAILURE
+        if not self._in_sight(node.centroid[0], node.centroid[1]):
+            self.feedback_message = f"{node.label} is not in line of sight on the map: not reported"
             return Status.FAILURE
         report = TargetReport(
             target=self.target_name,
@@ -66,3 +81,16 @@ class ReportTarget(MissionBehaviour):
         )
         self.feedback_message = f"reported {node.label} as {self.target_name}"
         return Status.SUCCESS
+
+    def _in_sight(self, x: float, y: float) -> bool:
+        grid, pose = self.ctx.grid, self.ctx.pose
+        res = grid.resolution
+        robot_rc = ((pose.y - grid.origin[1]) / res, (pose.x - grid.origin[0]) / res)
+        object_rc = ((y - grid.origin[1]) / res, (x - grid.origin[0]) / res)
+        h, w = grid.state.shape
+        if not all(0 <= rc[0] < h and 0 <= rc[1] < w for rc in (robot_rc, object_rc)):
+            return False
+        robot_cell = (int(robot_rc[0]), int(robot_rc[1]))
+        object_cell = (int(object_rc[0]), int(object_rc[1]))
+        margin = int(math.ceil(self.sight.sight_margin_m / res - 1e-9))
+        return line_of_sight(grid.state, robot_cell, object_cell, self.sight.object_radius_m / res, margin)

@@ -6,6 +6,7 @@ import pytest
 from py_trees.common import Status
 
 from memory.images import ImageMemory
+from memory.occupancy import FREE, OCCUPIED
 from memory.scene_graph import ObjectStatus, SceneGraph
 from memory.types import Pose2D
 from skills.instances import InstancePool
@@ -101,3 +102,23 @@ def test_nothing_verified_fails(make_ctx, verified) -> None:
     leaf.tick_once()
     assert leaf.status == Status.FAILURE and leaf.feedback_message == "nothing verified to report"
     assert ctx.semantic.reports == [] and events == []
+
+
+@pytest.mark.parametrize(
+    "wall_rows",
+    [slice(0, 30), slice(9, 12)],  # a wall across the line; a jamb ending on it
+)
+def test_an_object_behind_a_wall_on_the_map_is_not_reported(make_ctx, wall_rows) -> None:
+    ctx, events = _setup(make_ctx, Pose2D(1.0, 1.0, 0.0))  # 1 m west of the object, both on row 10
+    ctx.grid.state[wall_rows, 15] = OCCUPIED  # column 15: x = 1.5 m
+    _verify(ctx)
+    leaf = ReportTarget(ctx, "umbrella")
+    leaf.tick_once()
+    assert leaf.status == Status.FAILURE
+    assert leaf.feedback_message == "umbrella is not in line of sight on the map: not reported"
+    assert ctx.semantic.reports == [] and events == []
+    # With the wall gone the same stand reports it.
+    ctx.grid.state[:, 15] = FREE
+    leaf = ReportTarget(ctx, "umbrella")
+    leaf.tick_once()
+    assert leaf.status == Status.SUCCESS and len(ctx.semantic.reports) == 1
