@@ -458,7 +458,11 @@ def bare_copy(node: py_trees.behaviour.Behaviour) -> py_trees.behaviour.Behaviou
     a :class:`ConstantLeaf` returning the status the original leaf has now."""
     if isinstance(node, py_trees.composites.Sequence | py_trees.composites.Selector):
         children = [bare_copy(child) for child in node.children]
-        return type(node)(node.name, memory=node.memory, children=children)
+        # A mission composite (RecoverWhenStuck) is, bare, the plain py_trees composite it extends.
+        plain = py_trees.composites.Sequence if isinstance(node, py_trees.composites.Sequence) else (
+            py_trees.composites.Selector
+        )
+        return plain(node.name, memory=node.memory, children=children)
     if isinstance(node, py_trees.decorators.Decorator):
         return type(node)(name=node.name, child=bare_copy(node.decorated))
     if node.children:

@@ -211,7 +211,9 @@ def run_in_simulation(config: SimRunConfig, hooks: RunHooks | None = None) -> Si
         oracle_method = bool(config.instruction) and get_method(config.method).oracle
         planner: PathPlanner = VisibilityGraphPlanner(
             PlannerParams(
-                robot_radius_m=radius + PLANNING_MARGIN_M, goal_snap_radius_m=1.0, attempt_unknown=oracle_method
+                robot_radius_m=radius + PLANNING_MARGIN_M,
+                goal_snap_radius_m=1.0,
+                attempt_unknown=oracle_method,
             )
         )
         if config.keep_out:
@@ -263,6 +265,8 @@ def run_in_simulation(config: SimRunConfig, hooks: RunHooks | None = None) -> Si
                 oracle = oracle_reasoner(scene, config.targets, config.success_radius_m, ctx.semantic.graph)
                 reasoner = reasoner or oracle
             task_planner = _task_planner(method, config, reasoner)
+            if view is not None:
+                view.watch_reasoner_calls(task_planner.calls)
             root, controller = build_plan_mission(
                 ctx,
                 config.instruction,

@@ -40,7 +40,8 @@ class ApproachParams:
             raise ValueError("need 0 <= min_distance_m < max_distance_m (metres)")
         if self.clearance_m < 0.0 or self.sight_margin_m < 0.0:
             raise ValueError(
-                f"clearance_m and sight_margin_m must be >= 0 m, got {self.clearance_m}, {self.sight_margin_m}"
+                "clearance_m and sight_margin_m must be >= 0 m, "
+                f"got {self.clearance_m}, {self.sight_margin_m}"
             )
 
 

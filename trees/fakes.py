@@ -2,8 +2,8 @@
 without pybullet, ROS or a model server.
 
 - :class:`ManualClock` — time that moves only when slept, advancing attached devices.
-- :class:`FakeRobot` — a point robot that glides along its path at a fixed speed and returns
-  a scripted scan.
+- :class:`FakeRobot` — a point robot that glides along its path (or backs off, or turns in
+  place) at a fixed speed, stops at scripted obstacles and returns a scripted scan.
 - :class:`StraightLinePlanner` — plans straight segments, failing on request.
 - :class:`ScriptedBehaviour` — returns a scripted status per tick and counts its lifecycle calls.
 """
@@ -57,24 +57,45 @@ def empty_scan(beams: int = 8, max_range: float = 10.0) -> LaserScan:
 
 
 class FakeRobot:
-    """A point robot on a plane with no obstacles, moving along its path at ``speed_mps``.
+    """A point robot on a plane, moving along its path at ``speed_mps``, backing off at
+    ``speed_mps`` and turning in place at ``turn_rate_rps``.
+
+    With ``obstacle`` (``obstacle(x, y) -> bool``, map frame, metres: True where the robot's
+    centre may not go) every move is checked in steps of :attr:`CHECK_STEP_M`: the robot stops
+    just short of the first blocked point (a path stays set, the robot is stuck; a back-off ends).
 
     Attributes:
         pose: current pose.
         path: the path being followed (``None`` when stopped).
         stops: how many times :meth:`stop` was called.
         paths_sent: every path received, in order.
+        motions: every bounded motion asked, in order: ``("back_off", metres)`` or
+            ``("rotate", radians)``.
+        motion: the bounded motion under way, ``(kind, amount left)`` (``None`` when there is none).
         frozen: when True the robot does not move (simulates being stuck).
+        turn_rate_rps: in-place turn rate, radians per second.
     """
 
+    CHECK_STEP_M = 0.01
+    """Spacing of the obstacle checks along a move, metres."""
+
     def __init__(
-        self, pose: Pose2D, speed_mps: float = 1.0, scan_fn: Callable[[Pose2D], LaserScan] | None = None
+        self,
+        pose: Pose2D,
+        speed_mps: float = 1.0,
+        scan_fn: Callable[[Pose2D], LaserScan] | None = None,
+        turn_rate_rps: float = 1.0,
+        obstacle: Callable[[float, float], bool] | None = None,
     ) -> None:
         self.pose = pose
         self.speed_mps = speed_mps
+        self.turn_rate_rps = turn_rate_rps
+        self.obstacle = obstacle
         self.path: npt.NDArray[np.float64] | None = None
         self.stops = 0
         self.paths_sent: list[npt.NDArray[np.float64]] = []
+        self.motions: list[tuple[str, float]] = []
+        self.motion: tuple[str, float] | None = None
         self.frozen = False
         self._scan_fn = scan_fn or (lambda _pose: empty_scan())
         self._t = 0.0
@@ -84,19 +105,42 @@ class FakeRobot:
         return Observation(t=self._t, pose=self.pose, scan=self._scan_fn(self.pose))
 
     def follow_path(self, path: npt.NDArray[np.float64]) -> None:
-        """Start gliding along ``path``."""
+        """Start gliding along ``path`` (ends any bounded motion)."""
+        self.motion = None
         self.path = np.asarray(path, dtype=np.float64).copy()
         self.paths_sent.append(self.path)
 
-    def stop(self) -> None:
-        """Drop the path."""
+    def back_off(self, distance_m: float) -> None:
+        """Start moving straight back (against the heading) by up to ``distance_m`` metres."""
+        if not (math.isfinite(distance_m) and distance_m >= 0.0):
+            raise ValueError(f"back_off distance_m must be a finite distance >= 0 m, got {distance_m}")
         self.path = None
+        self.motions.append(("back_off", float(distance_m)))
+        self.motion = ("back_off", float(distance_m))
+
+    def rotate(self, angle_rad: float) -> None:
+        """Start turning in place by ``angle_rad`` radians (CCW positive)."""
+        if not math.isfinite(angle_rad):
+            raise ValueError(f"rotate angle_rad must be finite, got {angle_rad}")
+        self.path = None
+        self.motions.append(("rotate", float(angle_rad)))
+        self.motion = ("rotate", float(angle_rad))
+
+    def stop(self) -> None:
+        """Drop the path or motion."""
+        self.path = None
+        self.motion = None
         self.stops += 1
 
     def advance(self, dt: float) -> None:
-        """Move ``speed_mps * dt`` metres along the path (dropping reached waypoints)."""
+        """Move ``dt`` seconds' worth along the path (dropping reached waypoints) or the motion."""
         self._t += dt
-        if self.path is None or self.frozen:
+        if self.frozen:
+            return
+        if self.motion is not None:
+            self._advance_motion(self.motion, dt)
+            return
+        if self.path is None:
             return
         budget = self.speed_mps * dt
         x, y, yaw = self.pose.x, self.pose.y, self.pose.yaw
@@ -104,19 +148,59 @@ class FakeRobot:
         while pts and budget > 0:
             tx, ty = float(pts[0][0]), float(pts[0][1])
             d = math.hypot(tx - x, ty - y)
+            if d > 0:
+                yaw = math.atan2(ty - y, tx - x)
+            if self.obstacle is not None:
+                step = min(d, budget)
+                nx, ny = self._reach(x, y, yaw, step)
+                if math.hypot(nx - x, ny - y) < step - 1e-12:
+                    x, y = nx, ny  # blocked short of the waypoint: stuck, the path stays
+                    break
             if d <= budget:
                 budget -= d
-                if d > 0:
-                    yaw = math.atan2(ty - y, tx - x)
                 x, y = tx, ty
                 pts.pop(0)
             else:
-                yaw = math.atan2(ty - y, tx - x)
                 x += (tx - x) * budget / d
                 y += (ty - y) * budget / d
                 budget = 0.0
         self.pose = Pose2D(x, y, yaw)
         self.path = np.asarray(pts, dtype=np.float64).reshape(-1, 2) if pts else None
+
+    def _advance_motion(self, motion: tuple[str, float], dt: float) -> None:
+        kind, left = motion
+        x, y, yaw = self.pose.x, self.pose.y, self.pose.yaw
+        if kind == "rotate":
+            turn = math.copysign(min(abs(left), self.turn_rate_rps * dt), left)
+            self.pose = Pose2D(x, y, _wrap(yaw + turn))
+            left -= turn
+            self.motion = (kind, left) if abs(left) > 1e-12 else None
+            return
+        step = min(left, self.speed_mps * dt)
+        nx, ny = self._reach(x, y, yaw + math.pi, step)
+        moved = math.hypot(nx - x, ny - y)
+        self.pose = Pose2D(nx, ny, yaw)
+        left -= moved
+        blocked = moved < step - 1e-12
+        self.motion = None if blocked or left <= 1e-12 else (kind, left)
+
+    def _reach(self, x: float, y: float, heading: float, distance: float) -> tuple[float, float]:
+        """How far from ``(x, y)`` along ``heading`` the robot gets within ``distance`` metres."""
+        if self.obstacle is None or distance <= 0:
+            return x + distance * math.cos(heading), y + distance * math.sin(heading)
+        n = max(1, math.ceil(distance / self.CHECK_STEP_M))
+        reached = (x, y)
+        for k in range(1, n + 1):
+            px = x + distance * k / n * math.cos(heading)
+            py = y + distance * k / n * math.sin(heading)
+            if self.obstacle(px, py):
+                break
+            reached = (px, py)
+        return reached
+
+
+def _wrap(angle: float) -> float:
+    return (angle + math.pi) % (2.0 * math.pi) - math.pi
 
 
 @dataclass(frozen=True)

@@ -29,6 +29,9 @@ class BlackboardKeys:
         subtask: the plan's current subtask, an ``executive.plan`` model (mission controller).
         verified: the node chosen for the current go-to target, a ``skills.verification``
             result (VerifyTarget).
+        recoveries: stuck recoveries run so far this mission, per goal: ``dict[tuple[float,
+            float], int]`` keyed by the goal's map-frame position in metres rounded to 0.1 m
+            (written by ``trees.subtrees.recovery.RecoverWhenStuck``).
     """
 
     namespace: str
@@ -40,6 +43,7 @@ class BlackboardKeys:
     prompts: str
     subtask: str
     verified: str
+    recoveries: str
 
     @classmethod
     def for_mission(cls, mission_id: str) -> BlackboardKeys:
@@ -57,6 +61,7 @@ class BlackboardKeys:
             prompts=f"{ns}/prompts",
             subtask=f"{ns}/subtask",
             verified=f"{ns}/verified",
+            recoveries=f"{ns}/recoveries",
         )
 
     def all(self) -> list[str]:

@@ -12,6 +12,15 @@ and the whole path on ``/vlnav/path``.
 Stopping. ``stop()`` drops the path and commands the robot to hold where it is (a way point or
 goal pose at its latest position: FAR and Nav2 both stop there), then publishes nothing more.
 
+Recovery motions. ``back_off(d)`` and ``rotate(a)`` go out on the same command output as paths,
+as one target computed from the latest pose (the robot's stack does the driving and its own
+collision checks): a back-off is the point ``d`` metres straight behind the robot (a goal pose
+there keeps the current heading, so a stack that can reverse backs straight up); a turn is a goal
+pose at the robot's position with the heading turned by ``a``. A way point carries no heading, so
+in ``way_point`` mode a turn is the point :data:`TURN_WAY_POINT_M` away in the new heading,
+which the local planner turns toward (it may creep forward a little). Way points are
+re-published while the motion lasts, goal poses are sent once; ``stop()`` ends either.
+
 Staleness. Ages are measured on the node's clock from when a message *arrived* (robust to clock
 skew between the robot and this machine). ``observe()`` raises :class:`StaleInputError` when the
 pose or the scan is older than its limit; a wall-clock watchdog does the same check while a path
@@ -54,6 +63,8 @@ log = logging.getLogger(__name__)
 
 FloatArray = npt.NDArray[np.float64]
 PATH_TOPIC = "/vlnav/path"
+TURN_WAY_POINT_M = 0.5
+"""In ``way_point`` mode, a turn is commanded as a way point this far away in the new heading, metres."""
 # Odometry samples kept to find the pose at a scan's or image's stamp.
 _POSE_HISTORY = 200
 
@@ -195,6 +206,8 @@ class RosRobot:
         waypoints_sent: commands published (way points or goal poses, holds included).
         stops: how many times :meth:`stop` ran (including watchdog stops).
         last_command_xy: the latest commanded point (map frame, metres), holds included.
+        last_command_yaw: the heading of the latest command (map frame, radians; a way point's
+            is the direction it was meant for).
     """
 
     def __init__(self, node: Node, params: RosRobotParams | None = None) -> None:
@@ -211,10 +224,12 @@ class RosRobot:
         self._frames: list[CameraFrame] = []
         self._path: FloatArray | None = None
         self._progress_s = 0.0
+        self._motion: tuple[tuple[float, float], float] | None = None  # (target xy, heading)
         self.waypoints_sent = 0
         self.stops = 0
         self._halt_error: StaleInputError | None = None
         self.last_command_xy: tuple[float, float] | None = None
+        self.last_command_yaw: float | None = None
 
         node.create_subscription(Odometry, p.odometry_topic, self._on_odometry, qos.sensor_qos())
         if p.scan_source == "scan":
@@ -454,16 +469,73 @@ class RosRobot:
         self._path_pub.publish(conv.path_to_msg(pts, self._now(), self.params.map_frame))
         self._send_command(first=True)
 
+    def back_off(self, distance_m: float) -> None:
+        """Command the point ``distance_m`` metres straight behind the robot (its latest pose);
+        replaces any current path or motion. The stack drives there with its own collision checks.
+
+        Raises:
+            ValueError: if ``distance_m`` is negative or not finite.
+            StaleInputError: no pose has arrived yet (nothing to measure from).
+        """
+        if not (math.isfinite(distance_m) and distance_m >= 0.0):
+            raise ValueError(f"back_off distance_m must be a finite distance >= 0 m, got {distance_m}")
+        pose = self._pose_for_motion()
+        target = (pose.x - distance_m * math.cos(pose.yaw), pose.y - distance_m * math.sin(pose.yaw))
+        self._start_motion(target, pose.yaw)
+
+    def rotate(self, angle_rad: float) -> None:
+        """Command a turn in place by ``angle_rad`` radians (CCW positive) from the latest pose;
+        replaces any current path or motion (see the module docstring for ``way_point`` mode).
+
+        Raises:
+            ValueError: if ``angle_rad`` is not finite.
+            StaleInputError: no pose has arrived yet.
+        """
+        if not math.isfinite(angle_rad):
+            raise ValueError(f"rotate angle_rad must be finite, got {angle_rad}")
+        pose = self._pose_for_motion()
+        yaw = math.atan2(math.sin(pose.yaw + angle_rad), math.cos(pose.yaw + angle_rad))
+        if self.params.command == "way_point":
+            target = (pose.x + TURN_WAY_POINT_M * math.cos(yaw), pose.y + TURN_WAY_POINT_M * math.sin(yaw))
+        else:
+            target = (pose.x, pose.y)
+        self._start_motion(target, yaw)
+
+    @property
+    def is_moving(self) -> bool:
+        """True while a path or a recovery motion is being commanded."""
+        with self._lock:
+            return self._path is not None or self._motion is not None
+
+    def _pose_for_motion(self) -> Pose2D:
+        pose = self.latest_pose
+        if pose is None:
+            raise StaleInputError("pose", self.params.odometry_topic, None, self.params.stale_pose_s)
+        return pose
+
+    def _start_motion(self, target: tuple[float, float], yaw: float) -> None:
+        with self._lock:
+            had_path = self._path is not None
+            self._path = None
+            self._motion = (target, yaw)
+            self._halt_error = None
+        if had_path:  # the drawn path no longer applies
+            self._path_pub.publish(conv.path_to_msg(np.zeros((0, 2)), self._now(), self.params.map_frame))
+        self._publish_target(target, yaw)
+
     def stop(self) -> None:
-        """Drop the path and command the robot to hold at its latest position (then publish nothing more)."""
+        """Drop the path or motion and command the robot to hold at its latest position (then
+        publish nothing more)."""
         with self._lock:
             had_path, pose = self._drop_path_locked()
         self._publish_hold(had_path, pose)
 
     def _drop_path_locked(self) -> tuple[bool, Pose2D | None]:
-        """Forget the path (lock held); returns whether there was one and the pose to hold at."""
+        """Forget the path and any motion (lock held); returns whether there was a path and the
+        pose to hold at."""
         had_path = self._path is not None
         self._path = None
+        self._motion = None
         self.stops += 1
         return had_path, (self._poses[-1][1] if self._poses else None)
 
@@ -519,13 +591,20 @@ class RosRobot:
         with self._lock:
             self.waypoints_sent += 1
             self.last_command_xy = xy
+            self.last_command_yaw = yaw
 
     def _republish(self) -> None:
         if self.is_following:
             self._send_command()
+            return
+        with self._lock:
+            motion = self._motion
+        # Nav2 starts a new navigation for every /goal_pose: a motion's goal is sent once.
+        if motion is not None and self.params.command == "way_point":
+            self._publish_target(*motion)
 
     def _watchdog(self) -> None:
-        if not self.is_following:
+        if not self.is_moving:
             return
         try:
             self.check_inputs()
@@ -533,9 +612,10 @@ class RosRobot:
             self._halt(exc)
 
     def reset(self) -> None:
-        """Forget the current path and any stale-input halt (a new mission starts)."""
+        """Forget the current path or motion and any stale-input halt (a new mission starts)."""
         with self._lock:
             self._path = None
+            self._motion = None
             self._halt_error = None
             self._progress_s = 0.0
 
@@ -607,6 +687,7 @@ def _empty_scan() -> LaserScan:
 
 __all__ = [
     "PATH_TOPIC",
+    "TURN_WAY_POINT_M",
     "RosRobot",
     "StaleInputError",
     "apply_map_state",

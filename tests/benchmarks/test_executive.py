@@ -25,7 +25,7 @@ def test_quick_run_gives_the_three_records_in_the_record_format() -> None:
     assert "machinery" in machinery["workload"] and "skills" in skills["workload"]
     for tick in (machinery, skills):
         assert tick["extra"]["steady_state"] is True
-        assert tick["extra"]["nodes"] == 14 and tick["extra"]["leaves"] == 8
+        assert tick["extra"]["nodes"] == 16 and tick["extra"]["leaves"] == 9
         assert tick["extra"]["overhead_ratio"] == round(tick["ours_ms"] / tick["peer_ms"], 3)
     assert machinery["extra"]["goal_met"] == (machinery["extra"]["overhead_ratio"] <= 1.5)
     # The leaves' skills cost something on top of the bare machinery.

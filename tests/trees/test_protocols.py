@@ -11,6 +11,12 @@ class _Robot:
     def follow_path(self, path: np.ndarray) -> None:
         pass
 
+    def back_off(self, distance_m: float) -> None:
+        pass
+
+    def rotate(self, angle_rad: float) -> None:
+        pass
+
     def stop(self) -> None:
         pass
 
@@ -18,6 +24,19 @@ class _Robot:
 class _NotARobot:
     def observe(self) -> Observation:
         raise NotImplementedError
+
+
+class _PathOnlyRobot:
+    """A robot from before the stuck recovery: it cannot back off or turn on request."""
+
+    def observe(self) -> Observation:
+        raise NotImplementedError
+
+    def follow_path(self, path: np.ndarray) -> None:
+        pass
+
+    def stop(self) -> None:
+        pass
 
 
 class _Clock:
@@ -31,6 +50,7 @@ class _Clock:
 def test_structural_protocols_accept_implementations_and_reject_partial_ones() -> None:
     assert isinstance(_Robot(), Robot)
     assert not isinstance(_NotARobot(), Robot)
+    assert not isinstance(_PathOnlyRobot(), Robot)
     assert isinstance(_Clock(), Clock)
     assert not isinstance(_Robot(), Clock)
 

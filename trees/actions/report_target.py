@@ -92,5 +92,5 @@ class ReportTarget(MissionBehaviour):
             return False
         robot_cell = (int(robot_rc[0]), int(robot_rc[1]))
         object_cell = (int(object_rc[0]), int(object_rc[1]))
-        margin = int(math.ceil(self.sight.sight_margin_m / res - 1e-9))
+        margin = math.ceil(self.sight.sight_margin_m / res - 1e-9)
         return line_of_sight(grid.state, robot_cell, object_cell, self.sight.object_radius_m / res, margin)

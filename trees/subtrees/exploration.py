@@ -10,10 +10,16 @@
                 [→] ExploreStep                   (sequence with memory)
                     SelectFrontierGoal            goal <- policy(frontier targets)
                     ComputePathToGoal             path <- planner (blacklists on failure)
-                    [→] Travel                    (sequence, no memory: guards re-checked)
-                        IsGoalStillValid       re-select once the goal area is seen
-                        IsPathClear               re-plan when a new obstacle blocks the path
-                        FollowPath                RUNNING while driving
+                    [?] Travel                    RecoverWhenStuck (trees.subtrees.recovery)
+                        [→] Drive                 (sequence, no memory: guards re-checked)
+                            IsGoalStillValid      re-select once the goal area is seen
+                            IsPathClear           re-plan when a new obstacle blocks the path
+                            FollowPath            RUNNING while driving
+                        BackOffAndRotate          only after FollowPath failed "stuck" (at most
+                                                  N times per goal); the step still fails after
+                                                  it (the goal is blacklisted) and the next one
+                                                  starts from the freed pose
+                    MarkGoalVisited
 """
 
 from __future__ import annotations
@@ -24,6 +30,7 @@ import py_trees
 
 from skills.frontiers import FrontierParams
 from skills.verification import TargetLike
+from trees.actions.back_off_and_rotate import BackOffAndRotate
 from trees.actions.compute_path_to_goal import ComputePathToGoal
 from trees.actions.follow_path import FollowPath, FollowPathParams
 from trees.actions.mark_goal_visited import MarkGoalVisited
@@ -34,6 +41,7 @@ from trees.conditions.is_exploration_complete import IsExplorationComplete
 from trees.conditions.is_goal_still_valid import IsGoalStillValid
 from trees.conditions.is_path_clear import IsPathClear
 from trees.context import MissionContext
+from trees.subtrees.recovery import RecoverWhenStuck, RecoveryParams
 
 
 def build_exploration(
@@ -41,12 +49,16 @@ def build_exploration(
     policy: FrontierPolicy,
     frontier_params: FrontierParams | None = None,
     follow_params: FollowPathParams | None = None,
+    recovery: RecoveryParams | None = None,
 ) -> py_trees.behaviour.Behaviour:
-    """The exploration subtree for ``ctx``, choosing frontiers by ``policy``; SUCCESS when done."""
+    """The exploration subtree for ``ctx``, choosing frontiers by ``policy``; SUCCESS when done.
+
+    ``recovery``: the stuck recovery's bound and parameters (default :class:`RecoveryParams`).
+    """
     until_done = py_trees.composites.Selector(
         "ExploreUntilDone",
         memory=False,
-        children=[IsExplorationComplete(ctx), _keep_exploring(ctx, policy, follow_params)],
+        children=[IsExplorationComplete(ctx), _keep_exploring(ctx, policy, follow_params, recovery)],
     )
     return py_trees.composites.Sequence(
         "Explore", memory=False, children=[UpdateFrontiers(ctx, frontier_params), until_done]
@@ -61,6 +73,7 @@ def build_search(
     follow_params: FollowPathParams | None = None,
     name: str = "Explore",
     check: CandidateCheck | None = None,
+    recovery: RecoveryParams | None = None,
 ) -> py_trees.behaviour.Behaviour:
     """The ``explore`` subtask: explore (frontiers and instance points, by ``policy``) until a
     candidate for one of ``targets`` appears (SUCCESS) or nothing is left to explore (FAILURE).
@@ -71,14 +84,16 @@ def build_search(
             IsCandidateFound
             [→] ExploreOn
                 [◇] NotExhausted (Inverter)  IsExplorationComplete (frontiers and instance points)
-                [◇] KeepExploring            ExploreStep ...
+                [◇] KeepExploring            ExploreStep ... (with the stuck recovery, ``recovery``)
     """
     label = ", ".join(t.name for t in targets) or "anything"
     not_exhausted = py_trees.decorators.Inverter(
         "NotExhausted", IsExplorationComplete(ctx, include_instances=True)
     )
     explore_on = py_trees.composites.Sequence(
-        "ExploreOn", memory=False, children=[not_exhausted, _keep_exploring(ctx, policy, follow_params)]
+        "ExploreOn",
+        memory=False,
+        children=[not_exhausted, _keep_exploring(ctx, policy, follow_params, recovery)],
     )
     return py_trees.composites.Selector(
         f"{name}:{label}",
@@ -88,13 +103,20 @@ def build_search(
 
 
 def _keep_exploring(
-    ctx: MissionContext, policy: FrontierPolicy, follow_params: FollowPathParams | None
+    ctx: MissionContext,
+    policy: FrontierPolicy,
+    follow_params: FollowPathParams | None,
+    recovery: RecoveryParams | None,
 ) -> py_trees.behaviour.Behaviour:
     """Select -> plan -> travel, forever: a finished or failed step just starts the next one."""
-    travel = py_trees.composites.Sequence(
-        "Travel",
+    rec = recovery or RecoveryParams()
+    drive = py_trees.composites.Sequence(
+        "Drive",
         memory=False,
         children=[IsGoalStillValid(ctx), IsPathClear(ctx), FollowPath(ctx, follow_params)],
+    )
+    travel = RecoverWhenStuck(
+        "Travel", ctx, drive, BackOffAndRotate(ctx, rec.back_off), rec.max_recoveries_per_goal, retry=False
     )
     step = py_trees.composites.Sequence(
         "ExploreStep",

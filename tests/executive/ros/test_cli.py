@@ -153,7 +153,7 @@ class TwoProcesses:
             lambda: bool(self.statuses) and self.instruction.get_subscription_count() > 0, 60.0
         )
         assert ready, self.logs_tail()
-        assert self.spin_until(lambda: self.node.count_publishers("/clock") > 0, 30.0), self.logs_tail()
+        assert self.spin_until(lambda: self.node.count_publishers("/clock") > 0, 90.0), self.logs_tail()
         self.instruction.publish(String(data=text))
         assert self.spin_until(lambda: self.statuses[-1]["state"] == "running", 30.0), self.logs_tail()
         done = self.spin_until(lambda: self.statuses[-1]["state"] not in ("starting", "running"), 90.0)

@@ -26,6 +26,7 @@ from executive.ros import qos
 from executive.ros.params import CameraParams, CloudSlice, RosRobotParams
 from executive.ros.robot import (
     PATH_TOPIC,
+    TURN_WAY_POINT_M,
     RosRobot,
     StaleInputError,
     apply_map_state,
@@ -416,3 +417,76 @@ def test_bad_paths_are_rejected(make_rig) -> None:
     for bad in (np.zeros((0, 2)), np.array([[0.0, math.nan]]), np.zeros((3, 3))):
         with pytest.raises(ValueError, match="path must be"):
             robot.follow_path(bad)
+
+
+# ---------------------------------------------------------------------------- recovery motions
+
+
+def test_back_off_sends_the_point_behind_the_robot_until_stopped(make_rig) -> None:
+    robot, base = make_rig()
+    _fresh(robot, base, Pose2D(1.0, 1.0, math.pi / 2))
+    robot.follow_path(L_PATH)
+    assert wait_until(lambda: bool(base.way_points) and bool(base.paths))
+    robot.back_off(0.5)
+    assert robot.is_moving and not robot.is_following
+    assert wait_until(lambda: base.way_points[-1] == pytest.approx((1.0, 0.5)))
+    assert wait_until(lambda: len(base.paths) >= 2 and len(base.paths[-1]) == 0)  # the path is undrawn
+    n = len(base.way_points)
+    assert wait_until(lambda: len(base.way_points) >= n + 2)  # re-published while it lasts
+    assert all(point == pytest.approx((1.0, 0.5)) for point in base.way_points[n:])
+    assert robot.last_command_yaw == pytest.approx(math.pi / 2)
+    robot.stop()
+    assert wait_until(lambda: base.way_points[-1] == pytest.approx((1.0, 1.0)))  # the hold
+    n = len(base.way_points)
+    time.sleep(0.3)
+    assert len(base.way_points) == n and not robot.is_moving
+
+
+def test_rotate_as_a_goal_pose_turns_on_the_spot_once(make_rig) -> None:
+    robot, base = make_rig(command="goal_pose")
+    _fresh(robot, base, Pose2D(2.0, 1.0, 3.0))
+    robot.rotate(1.0)
+    assert wait_until(lambda: bool(base.goals))
+    time.sleep(0.3)  # six republish periods
+    assert len(base.goals) == 1
+    goal = base.goals[0]
+    assert (goal.x, goal.y, goal.yaw) == pytest.approx((2.0, 1.0, 4.0 - 2 * math.pi))  # wrapped
+    robot.back_off(0.4)  # a back-off keeps the heading: a stack that can reverse backs straight up
+    assert wait_until(lambda: len(base.goals) == 2)
+    goal = base.goals[1]
+    assert (goal.x, goal.y, goal.yaw) == pytest.approx(
+        (2.0 - 0.4 * math.cos(3.0), 1.0 - 0.4 * math.sin(3.0), 3.0)
+    )
+
+
+def test_rotate_as_a_way_point_points_the_new_heading(make_rig) -> None:
+    robot, base = make_rig()
+    _fresh(robot, base, Pose2D(1.0, 1.0, 0.0))
+    robot.rotate(-math.pi / 2)
+    expected = (1.0, 1.0 - TURN_WAY_POINT_M)
+    assert wait_until(lambda: bool(base.way_points) and base.way_points[-1] == pytest.approx(expected))
+    robot.follow_path(L_PATH)  # a path replaces the motion
+    assert wait_until(lambda: base.way_points[-1] == (2.0, 0.0))
+    assert robot.is_following
+
+
+def test_a_motion_is_halted_on_stale_inputs_too(make_rig) -> None:
+    robot, base = make_rig(stale_pose_s=0.3, watchdog_hz=20.0)
+    _fresh(robot, base, Pose2D(0.0, 0.0, 0.0))
+    robot.back_off(1.0)
+    assert wait_until(lambda: robot.halt_error is not None, timeout_s=2.0)
+    assert not robot.is_moving
+    assert wait_until(lambda: base.way_points[-1] == (0.0, 0.0))  # the hold
+
+
+def test_bad_motions_are_rejected(make_rig) -> None:
+    robot, base = make_rig()
+    with pytest.raises(StaleInputError, match="nothing received on /state_estimation yet"):
+        robot.back_off(0.5)  # no pose to measure from
+    _fresh(robot, base, Pose2D(0.0, 0.0, 0.0))
+    for bad in (-0.1, math.nan):
+        with pytest.raises(ValueError, match="back_off distance_m must be a finite distance >= 0 m"):
+            robot.back_off(bad)
+    with pytest.raises(ValueError, match="rotate angle_rad must be finite"):
+        robot.rotate(math.inf)
+    assert not robot.is_moving

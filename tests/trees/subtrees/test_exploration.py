@@ -2,13 +2,18 @@
 
 import numpy as np
 import py_trees
+import pytest
 from py_trees.common import Status
 
 from memory.occupancy import FREE, OCCUPIED, UNKNOWN, GridUpdate, OccupancyGrid
 from memory.types import Pose2D
+from skills.following import FollowerParams
+from trees.actions.back_off_and_rotate import BackOffAndRotateParams
+from trees.actions.follow_path import FollowPathParams
 from trees.contract import check_blackboard_contract
 from trees.policies import ClosestFrontierPolicy
 from trees.subtrees.exploration import build_exploration
+from trees.subtrees.recovery import RecoveryParams
 
 
 def _truth() -> np.ndarray:
@@ -61,3 +66,77 @@ def test_explores_both_rooms_then_reports_done(make_ctx) -> None:
     assert (grid.state[free_truth] != UNKNOWN).mean() > 0.97
     assert ctx.robot.pose.x > 4.0 or len(ctx.robot.paths_sent) > 3  # it went through the door
     assert (grid.state[:, 41:] != UNKNOWN).any()
+    assert ctx.robot.motions == []  # never stuck, so never a recovery
+
+
+# ---------------------------------------------------------------------------- the stuck recovery
+
+CODE = {Status.RUNNING: "R", Status.SUCCESS: "S", Status.FAILURE: "F", Status.INVALID: "-"}
+QUICK_STUCK = FollowPathParams(follower=FollowerParams(stuck_window_s=2.0))
+QUICK_RECOVERY = RecoveryParams(1, BackOffAndRotateParams(stall_window_s=1.0))
+
+
+def _half_known(make_ctx, obstacle=None):
+    """A 10 m x 10 m grid known free up to x = 5 m (frontier beyond), the robot at (1, 5)."""
+    grid = OccupancyGrid((100, 100), 0.1)
+    grid.state[:, :50] = FREE
+    ctx = make_ctx(grid=grid, pose=Pose2D(1.0, 5.0, 0.0))
+    ctx.robot.obstacle = obstacle
+    events = []
+    ctx.emit = lambda event, /, **data: events.append((event, data))
+    root = build_exploration(
+        ctx, ClosestFrontierPolicy(delta_reached_m=0.5), follow_params=QUICK_STUCK, recovery=QUICK_RECOVERY
+    )
+    changed = np.argwhere(grid.state == FREE).astype(np.int64)
+    ctx.map_updates.push(GridUpdate(slice(0, 100), slice(0, 100), changed), ctx.pose)
+    travel = next(node for node in root.iterate() if node.name == "Travel")
+    return ctx, events, root, travel
+
+
+def _travel_rows(ctx, root, travel, ticks, before_tick=None):
+    """Per tick: Travel's children (Drive, BackOffAndRotate), Travel, and the number of paths sent."""
+    rows = []
+    for k in range(ticks):
+        if before_tick is not None:
+            before_tick(k, ctx)
+        ctx.observation = ctx.robot.observe()
+        root.tick_once()
+        assert root.status == Status.RUNNING
+        codes = "".join(CODE[c.status] for c in travel.children)
+        rows.append(f"{codes} {CODE[travel.status]} {len(ctx.robot.paths_sent)}")
+        ctx.clock.sleep(0.5)
+    return rows
+
+
+def test_a_stuck_robot_backs_off_and_turns_then_explores_on_from_there(make_ctx) -> None:
+    # Glass at x = 3 m: the robot drives into it, the map never shows it.
+    ctx, events, root, travel = _half_known(make_ctx, obstacle=lambda x, y: x > 3.0)
+    rows = _travel_rows(ctx, root, travel, 15)
+    # Against the glass from t = 2 s; stuck at t = 4 s (2 s window): recovery, 0.5 m back at 1 m/s,
+    # then 90 degrees at 1 rad/s; Travel fails when it is done and the next step starts.
+    assert rows == ["R- R 1"] * 8 + ["FR R 1"] * 5 + ["FS F 1", "R- R 2"]
+    robot = ctx.robot
+    assert robot.motions == [("back_off", 0.5), ("rotate", pytest.approx(np.pi / 2))]
+    assert robot.paths_sent[0][0].tolist() == [1.0, 5.0]
+    # The next path starts where the recovery left the robot: 0.5 m back from the glass.
+    assert robot.paths_sent[1][0][0] == pytest.approx(3.0 - 0.5, abs=0.01)
+    first_goal = tuple(robot.paths_sent[0][-1])
+    assert ctx.blacklist.blocked([first_goal]).tolist() == [True]  # blacklisted as before
+    names = [name for name, _ in events]
+    assert names.count("stuck_recovery") == 1 and names.count("back_off_and_rotate") == 1
+    assert names.index("follow_failed") < names.index("stuck_recovery") < names.index("back_off_and_rotate")
+
+
+def test_a_path_blocked_on_the_map_is_not_a_stuck_robot(make_ctx) -> None:
+    ctx, events, root, travel = _half_known(make_ctx)
+
+    def drop_a_box(k, ctx):
+        if k == 2:
+            ctx.grid.state[48:51, 34:37] = OCCUPIED  # on the path, about 3.5 m along x
+
+    rows = _travel_rows(ctx, root, travel, 12, before_tick=drop_a_box)
+    # Blocked on tick 3; re-planned into the box once more (the fake planner ignores the map), which
+    # blacklists the goal; the next goal is driven to. Never a recovery.
+    assert rows == ["R- R 1"] * 2 + ["F- F 1"] * 2 + ["R- R 2"] * 7 + ["S- S 2"]
+    assert ctx.robot.motions == [] and ctx.robot.stops == 1
+    assert "stuck_recovery" not in [name for name, _ in events]

@@ -4,6 +4,8 @@ Each table row is one tick: the statuses of VerifyTarget, SelectApproachGoal, Co
 Approach, ReportTarget, then of the subtree (R running, S success, F failure, - not ticked).
 """
 
+import math
+
 import py_trees
 import pytest
 from py_trees.common import Status
@@ -12,15 +14,19 @@ from memory.images import ImageMemory
 from memory.occupancy import OCCUPIED
 from memory.scene_graph import ObjectStatus, SceneGraph
 from memory.types import Pose2D
+from skills.following import FollowerParams
 from skills.instances import InstancePool
 from skills.perception import Detection, DetectionRegion
 from skills.scoring import VLScoreBook
 from skills.verification import TargetQuery, VerifierAnswer
+from trees.actions.back_off_and_rotate import BackOffAndRotateParams
+from trees.actions.follow_path import FollowPathParams
 from trees.actions.verify_target import VerifyTargetParams
 from trees.contract import check_blackboard_contract
 from trees.fakes import StraightLinePlanner
 from trees.semantic import SemanticMemory
 from trees.subtrees.go_to import build_go_to
+from trees.subtrees.recovery import RecoveryParams
 
 UMBRELLA = TargetQuery("umbrella")
 START = Pose2D(1.05, 1.05, 0.0)
@@ -132,9 +138,64 @@ def test_an_obstacle_on_the_way_fails_the_approach_and_stops_the_robot(make_ctx)
     assert rows == ["SSSR- R"] * 2 + ["SSSF- F"]
     assert ctx.robot.stops == 1 and ctx.robot.path is None
     assert ctx.semantic.reports == []
+    assert ctx.robot.motions == []  # a blocked path is no stuck robot: no recovery
 
 
 def test_the_subtree_honours_its_blackboard_contract(make_ctx) -> None:
     ctx = _setup(make_ctx)
     check_blackboard_contract(build_go_to(ctx, UMBRELLA, _accept))
     assert not py_trees.blackboard.Blackboard.exists(ctx.keys.verified)
+
+
+# ---------------------------------------------------------------------------- the stuck recovery
+
+QUICK_STUCK = FollowPathParams(follower=FollowerParams(stuck_window_s=2.0))
+
+
+def _stuck_behind_glass(make_ctx, recoveries):
+    """Glass at x = 2 m between the robot and the spot: the map never shows it."""
+    ctx = _setup(make_ctx)
+    glass = {"up": True}
+    ctx.robot.obstacle = lambda x, y: glass["up"] and x > 2.0
+    recovery = RecoveryParams(recoveries, BackOffAndRotateParams(stall_window_s=1.0))
+    root = build_go_to(ctx, UMBRELLA, _accept, follow_params=QUICK_STUCK, recovery=recovery)
+    return ctx, glass, root
+
+
+@pytest.mark.parametrize("recoveries", [1, 2])
+def test_a_stuck_approach_recovers_and_retries_a_bounded_number_of_times(make_ctx, recoveries) -> None:
+    ctx, _, root = _stuck_behind_glass(make_ctx, recoveries)
+    rows = _run(ctx, root, 60)
+    # Stuck 2 s after the last progress (tick 7, t = 3 s); each recovery (0.5 m back, 90 degrees)
+    # and re-plan take 5 ticks, each retry is stuck again 5 ticks later; then the subtree fails.
+    assert rows == ["SSSR- R"] * (6 + 10 * recoveries) + ["SSSF- F"]
+    robot = ctx.robot
+    assert robot.motions == [("back_off", 0.5), ("rotate", pytest.approx(math.pi / 2))] * recoveries
+    # Every retry is re-planned from where the recovery left the robot, 0.5 m back from the glass.
+    assert len(robot.paths_sent) == 1 + recoveries
+    assert all(path[0].tolist() == [1.5, 1.05] for path in robot.paths_sent[1:])
+    assert ctx.semantic.reports == [] and robot.path is None
+    # The failure the controller sees is the drive's, not the recovery's.
+    approach = root.children[3]
+    assert approach.name == "Approach" and approach.recovery.status == Status.INVALID
+    follow = approach.body.children[1]
+    assert follow.status == Status.FAILURE and follow.feedback_message == "no progress for 2 s"
+
+
+def test_a_recovered_approach_goes_on_to_report(make_ctx) -> None:
+    ctx, glass, root = _stuck_behind_glass(make_ctx, 1)
+
+    def open_once_backed_off(k, ctx):
+        if ctx.robot.motions:
+            glass["up"] = False  # someone opened the glass door meanwhile
+
+    rows = _run(ctx, root, 60, before_tick=open_once_backed_off)
+    # Recovery on ticks 7-11, the retry from 1.5 m drives the last 1.45 m on ticks 12-14.
+    assert rows == ["SSSR- R"] * 14 + ["SSSSS S"]
+    assert [(r.target, r.node_id) for r in ctx.semantic.reports] == [("umbrella", "obj_1")]
+
+
+def test_no_recovery_when_turned_off(make_ctx) -> None:
+    ctx, _, root = _stuck_behind_glass(make_ctx, 0)
+    assert _run(ctx, root, 60) == ["SSSR- R"] * 6 + ["SSSF- F"]
+    assert ctx.robot.motions == [] and len(ctx.robot.paths_sent) == 1
