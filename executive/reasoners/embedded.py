@@ -31,7 +31,13 @@ import numpy as np
 import numpy.typing as npt
 
 from executive.plan import GoToTask, MemorySummary, Plan, SubtaskEvent, Target, normalise_name
-from executive.reasoners.instruction import InstructionParser, ItemRequest, ParsedInstruction
+from executive.reasoners.instruction import (
+    HUES,
+    InstructionParser,
+    ItemRequest,
+    ParsedInstruction,
+    colours_agree,
+)
 from executive.reasoners.knowledge import (
     Context,
     ContextObject,
@@ -66,6 +72,10 @@ class EmbeddedReasonerParams:
         retrieval_margin: further names are retrieved when within this similarity of the best one.
         retrieval_max: at most this many names are retrieved for one unknown concept (count).
         verify_threshold: ``verify`` accepts its best candidate only at or above this score (0..1).
+        wrong_colour_score: a candidate whose caption names the target in a colour that contradicts
+            the target's colour attribute scores at most this (0..1, below ``verify_threshold``).
+        foreign_name_threshold: for a target outside the vocabulary, a caption naming a vocabulary
+            object less similar than this to the target's name is a different object (cosine).
         max_prompts: detector prompts per target (count).
         description_threshold: an unknown noun with a description ("the aid he walks with") is
             replaced by the vocabulary object whose name or use is at least this similar to it.
@@ -93,6 +103,8 @@ class EmbeddedReasonerParams:
     retrieval_margin: float = 0.20
     retrieval_max: int = 2
     verify_threshold: float = 0.45
+    wrong_colour_score: float = 0.2
+    foreign_name_threshold: float = 0.40
     max_prompts: int = 3
     description_threshold: float = 0.45
     outside_context_margin: float = 0.10
@@ -116,6 +128,22 @@ class ContextMatch:
     def strength(self) -> float:
         """Cue hits count as a perfect match."""
         return 1.0 if self.cue else self.score
+
+
+@dataclass(frozen=True)
+class CaptionReading:
+    """What a candidate's best-view caption says about it, against one target.
+
+    Attributes:
+        subject: the canonical vocabulary object the caption is about, None when it names none.
+        rejection: why the caption rules the candidate out (it names another object, or a
+            look-alike of ``target.avoid``), None when it does not.
+        wrong_colours: the caption's colours when they contradict every colour the target asks for.
+    """
+
+    subject: str | None
+    rejection: str | None = None
+    wrong_colours: tuple[str, ...] = ()
 
 
 @dataclass
@@ -227,19 +255,92 @@ class EmbeddedReasoner:
     def verify(self, target: Target, candidates: list[Candidate]) -> Verification:
         """Score each candidate's best-view caption against the target; pick the best if good enough.
 
-        The score (0..1) mixes caption-vs-description similarity, label-vs-prompt similarity, the
-        share of the target's attributes the caption states, and a penalty when the caption is
-        closer to a look-alike (``target.avoid``) than to the target.
+        First the symbolic check (``read_caption``): a caption that names another vocabulary
+        object than the target (not one of its prompts, a kind of it or its generic noun), or a
+        look-alike of ``target.avoid``, scores 0 whatever the detector label says; one that names
+        the target in a contradicting colour scores at most ``wrong_colour_score``. Then the
+        neural score (0..1) mixes caption-vs-description similarity (0.75), the share of the
+        target's attributes the caption states (0.25), and a penalty when the caption is closer to
+        a look-alike than to the target; the detector label does not count when there is a
+        caption (it is the detector's best prompt, so it always matches). A candidate without a
+        caption scores its label: 0.5 label-as-caption, 0.25 label-vs-prompt, 0.25 attributes.
         """
         if not candidates:
             return Verification(node_id=None, scores={}, reason="no candidates")
-        scores = {candidate.node_id: self._match_score(target, candidate) for candidate in candidates}
+        scores: dict[str, float] = {}
+        rejections: list[str] = []
+        for candidate in candidates:
+            reading = self.read_caption(target, candidate)
+            if reading.rejection is not None:
+                scores[candidate.node_id] = 0.0
+                rejections.append(f"{candidate.node_id} rejected: {reading.rejection}")
+                continue
+            score = self._match_score(target, candidate)
+            if reading.wrong_colours:
+                score = min(score, self.params.wrong_colour_score)
+                rejections.append(
+                    f"{candidate.node_id} is {'/'.join(reading.wrong_colours)}, "
+                    f"not {'/'.join(_colours(target))}"
+                )
+            scores[candidate.node_id] = score
         best = max(scores, key=lambda node: scores[node])
         threshold = self.params.verify_threshold
+        notes = "".join(f"; {note}" for note in rejections)
         if scores[best] < threshold:
-            reason = f"best candidate {best} scores {scores[best]:.2f} < {threshold:.2f}"
+            reason = f"best candidate {best} scores {scores[best]:.2f} < {threshold:.2f}{notes}"
             return Verification(node_id=None, scores=scores, reason=reason)
-        return Verification(node_id=best, scores=scores, reason=f"{best} matches {target.description!r} best")
+        return Verification(
+            node_id=best, scores=scores, reason=f"{best} matches {target.description!r} best{notes}"
+        )
+
+    def read_caption(self, target: Target, candidate: Candidate) -> CaptionReading:
+        """The symbolic half of ``verify``: what object ``candidate.caption`` names, and whether that
+        rules the candidate out for ``target`` (see ``CaptionReading``).
+
+        Object names are found with the vocabulary (``InstructionParser.caption_subject``), so the
+        simulator's ``"<colour> <label> (...)"`` and a free VLM caption read alike; the detector
+        label is not evidence here. A caption that names no vocabulary object rules nothing out.
+        """
+        subject = self.parser.caption_subject(candidate.caption) if candidate.caption else None
+        if subject is None or subject.name is None:
+            return CaptionReading(subject=None)
+        name = subject.name
+        wanted = self._target_names(target)
+        avoided = {found for term in target.avoid if (found := self.parser.object_named(term))}
+        if name not in wanted and name in avoided:
+            return CaptionReading(name, rejection=f"the caption names {name}, a look-alike of {target.name}")
+        if not wanted:
+            # The target is outside the vocabulary: only a clearly unrelated name rules it out.
+            vectors = self.embedder.embed([name, target.name])
+            similarity = float(vectors[0] @ vectors[1])
+            if similarity < self.params.foreign_name_threshold:
+                return CaptionReading(
+                    name, rejection=f"the caption names {name}, not {target.name} ({similarity:.2f})"
+                )
+        elif not any(self._related(name, other) for other in wanted):
+            return CaptionReading(name, rejection=f"the caption names {name}, not {target.name}")
+        colours = _colours(target)
+        seen = subject.colours
+        if colours and seen and not any(colours_agree(want, hue) for want in colours for hue in seen):
+            return CaptionReading(name, wrong_colours=seen)
+        return CaptionReading(name)
+
+    def _target_names(self, target: Target) -> set[str]:
+        """The vocabulary objects the target's name and prompts are about ("medical kit" -> first aid kit)."""
+        return {found for text in (target.name, *target.prompts) if (found := self.parser.object_named(text))}
+
+    def _related(self, named: str, wanted: str) -> bool:
+        """True when a caption naming ``named`` may show ``wanted``: the same object, a kind of it
+        ("wall clock" for "clock"; "rain boots" for "shoes", by the KB's ``is_a``) or the head noun
+        of its name ("jacket" for "rain jacket"). Siblings ("snow boots" for "rain boots") and
+        objects the KB merely lets stand in ("ruler" for "measuring tape") are different objects."""
+        if named == wanted or key_of(wanted.split()) in self.knowledge.generics(named):
+            return True
+        named_words, wanted_words = named.split(), wanted.split()
+        for longer, shorter in ((named_words, wanted_words), (wanted_words, named_words)):
+            if len(longer) > len(shorter) and key_of(longer[-len(shorter) :]) == key_of(shorter):
+                return True
+        return False
 
     def label_room(self, object_labels: list[str]) -> str:
         """The room type whose description is most similar to the room's objects (``"unknown"`` if none)."""
@@ -481,7 +582,13 @@ class EmbeddedReasoner:
         if item.name is not None or self._category_context(item.head) is not None:
             return False
         words = item.head.split()
-        if any(word.endswith(("ing", "ed")) and word not in self.knowledge.vocabulary for word in words):
+        # A participle says what happens ("smoke coming", "flooded basement"); an "-ing" word before
+        # the head noun only classifies it ("hearing protectors", "climbing rope").
+        if any(
+            word.endswith("ed") or (word.endswith("ing") and position == len(words) - 1)
+            for position, word in enumerate(words)
+            if word not in self.knowledge.vocabulary
+        ):
             return True
         return any(_cue_in_words(cue, words) for context in self.knowledge.contexts for cue in context.cues)
 
@@ -741,8 +848,18 @@ class EmbeddedReasoner:
         if len(avoid):
             closest_look_alike = float(np.max(avoid @ caption))
             penalty = max(0.0, closest_look_alike - float(np.max(prompts @ caption)))
-        score = 0.5 * caption_match + 0.25 * label_match + 0.25 * attribute_share - penalty
+        if candidate.caption:
+            # The label is the detector's best prompt, which matches the target's prompts by
+            # construction: with a caption to read, only the caption is evidence.
+            score = 0.75 * caption_match + 0.25 * attribute_share - penalty
+        else:
+            score = 0.5 * caption_match + 0.25 * label_match + 0.25 * attribute_share - penalty
         return float(np.clip(score, 0.0, 1.0))
+
+
+def _colours(target: Target) -> list[str]:
+    """The hue words among the target's attributes ("black" of "black umbrella")."""
+    return [word for attribute in target.attributes for word in tokenize(attribute) if word in HUES]
 
 
 def _has_description(item: ItemRequest) -> bool:

@@ -112,6 +112,8 @@ VAGUE = frozenset(
         "best", "favourite", "favorite", "usual", "own", "perfect", "ideal", "certain",
     }
 )  # fmt: skip
+# An indefinite person ends a noun phrase too: "the water bottle somebody left on the stairs".
+_SOMEONE = frozenset({"somebody", "someone", "anybody", "anyone", "everybody", "everyone", "nobody"})
 # Words that end an item's noun phrase; what follows is context ("a jacket for the rain").
 _CUT = frozenset(
     {
@@ -120,12 +122,14 @@ _CUT = frozenset(
         "beside", "next", "outside", "into", "onto", "around", "somewhere", "where", "over", "there",
         "here", "please", "today", "tonight", "now", "first", "too", "wearing", "is", "are", "was",
         "were", "and", "or", "then", "as", "than", "like", "up", "down", "off", "out", "this",
-        "tomorrow", "soon", "asap", "immediately",
+        "tomorrow", "soon", "asap", "immediately", "yesterday", "earlier", "later", "recently",
+        # An auxiliary verb follows a subject, never a part of its name: "the rangers should have".
+        "should", "would", "could", "must", "might", "shall", "have", "has", "had",
         # A subject pronoun after a noun opens a relative clause: "the aid he walks with".
         "he", "she", "i", "we", "they", "i'm", "i'd", "i've", "i'll", "he's", "she's", "we're",
-        "they're",
+        "they're", "you",
     }
-)  # fmt: skip
+) | _SOMEONE  # fmt: skip
 _SEPARATORS = frozenset({",", "and", "or", "plus", "then"})
 _TAIL_DESCRIBERS = frozenset({"in", "with", "wearing"})
 COLOURS = frozenset(
@@ -136,6 +140,37 @@ COLOURS = frozenset(
         "checkered", "plaid", "floral",
     }
 )  # fmt: skip
+# Overlapping neighbourhoods of hue words: a colour seen under shading reads as a neighbour ("black"
+# as "gray", "red" as "maroon"), so only colours that share no neighbourhood contradict each other.
+_COLOUR_NEIGHBOURHOODS: tuple[frozenset[str], ...] = tuple(
+    frozenset(group.split())
+    for group in (
+        "black gray grey charcoal navy",
+        "gray grey silver white",
+        "white cream ivory beige",
+        "beige tan khaki brown cream",
+        "brown maroon orange tan",
+        "red maroon pink magenta crimson",
+        "red orange",
+        "orange yellow gold golden",
+        "yellow gold golden olive lime khaki",
+        "green lime olive teal",
+        "teal turquoise cyan blue",
+        "blue navy purple violet",
+        "purple violet magenta pink",
+    )
+)
+HUES = frozenset(word for group in _COLOUR_NEIGHBOURHOODS for word in group)
+
+
+def colours_agree(wanted: str, seen: str) -> bool:
+    """True when a caption's colour ``seen`` may be the ``wanted`` one (the same or a neighbour).
+
+    Words that are no hue (patterns such as "striped", unknown words) agree with anything.
+    """
+    if wanted not in HUES or seen not in HUES:
+        return True
+    return any(wanted in group and seen in group for group in _COLOUR_NEIGHBOURHOODS)
 
 
 @dataclass(frozen=True)
@@ -201,6 +236,55 @@ class ParsedInstruction:
         return any(not item.indefinite for item in self.items)
 
 
+@dataclass(frozen=True)
+class CaptionSubject:
+    """What a caption (or any short description) says the object is.
+
+    Attributes:
+        name: canonical vocabulary name of the head of the caption's first noun phrase
+            (``"umbrella"`` in ``"a black umbrella leaning on the wall"``), None when it names none.
+        words: that noun phrase up to and including its head, lower case.
+        colours: the hue words of ``words`` (``("black",)``).
+    """
+
+    name: str | None
+    words: tuple[str, ...] = ()
+    colours: tuple[str, ...] = ()
+
+
+# Pieces of a caption that describe its subject apart: "black umbrella (waterproof, folding), about 0.9 m".
+_CAPTION_BREAK = re.compile(r"[()\[\],.;:!?\n]+")
+# A place named before any object: its nouns are no subject ("on the table, a black umbrella").
+_LOCATIVE = frozenset(
+    {
+        "in", "on", "at", "near", "under", "beside", "next", "behind", "by", "against", "inside", "outside",
+        "over", "above", "below", "beneath", "atop", "between", "among", "along", "across", "underneath",
+    }
+)  # fmt: skip
+# After the head, these end the noun phrase too ("an umbrella propped against the wall").
+_CAPTION_CUT = _CUT | _LOCATIVE | frozenset({"has", "have", "having", "sits", "stands", "lies", "hangs"})
+
+
+@dataclass(frozen=True)
+class _Clause:
+    """A parsed clause: lower-case ``tokens``, their ``raw`` spelling, its ``mentions`` and the
+    ``offset`` of its first token in the whole instruction."""
+
+    tokens: list[str]
+    raw: list[str]
+    mentions: list[Mention]
+    offset: int
+
+
+# Pronouns that refer back to an object named before: "please find it", "bring them here".
+_REFERRING = frozenset({"it", "them", "those", "these"})
+
+
+def _before(mentions: list[Mention], end: int) -> list[Mention]:
+    """The mentions that end at or before token ``end``."""
+    return [mention for mention in mentions if mention.end <= end]
+
+
 def _words(text: str) -> tuple[list[str], list[str]]:
     raw = _WORD.findall(text)
     return [word.lower() for word in raw], raw
@@ -218,6 +302,7 @@ class InstructionParser:
         self.vocabulary = vocabulary
         self._rooms = {tuple(surface.split()): name for surface, name in rooms.items()}
         self._room_lengths = sorted({len(key) for key in self._rooms}, reverse=True)
+        self._people = frozenset(vocabulary.in_section("people"))
 
     def parse(self, instruction: str) -> ParsedInstruction:
         """Parse ``instruction``.
@@ -235,6 +320,7 @@ class InstructionParser:
         room_hint: str | None = None
         purposes: list[str] = []
         previous: list[tuple[ItemRequest, tuple[int, int]]] = []
+        earlier: list[_Clause] = []
         for number, clause in enumerate(clauses):
             tokens, raw = _words(clause)
             purpose = purpose_phrase(tokens)
@@ -251,10 +337,20 @@ class InstructionParser:
                 if any(not item.indefinite for item, _ in found):
                     items.pop()
                     requested_spans.pop()
+            referent = None if found or items else self._pronoun_request(tokens, mentions)
+            if referent is not None:
+                # "Someone left a red flask upstairs. Please find it.": the object named before.
+                here = _Clause(tokens[:referent], raw[:referent], _before(mentions, referent), offset)
+                antecedent = self._antecedent([*earlier, here])
+                if antecedent is not None:
+                    item, span = antecedent
+                    items.append(item)
+                    requested_spans.append(span)
             previous = found
             for item, span in found:
                 items.append(item)
                 requested_spans.append((span[0] + offset, span[1] + offset))
+            earlier.append(_Clause(tokens, raw, mentions, offset))
             all_tokens.extend(tokens)
             all_mentions.extend(Mention(m.start + offset, m.end + offset, m.canonical) for m in mentions)
         incidental = tuple(
@@ -275,6 +371,50 @@ class InstructionParser:
             incidental=incidental,
             purposes=tuple(purposes),
         )
+
+    def caption_subject(self, caption: str) -> CaptionSubject:
+        """The object ``caption`` is about: the head of its first noun phrase that names one.
+
+        Works on the simulator's ``"<colour> <label> (<attributes>), about <h> m tall"`` and on free
+        captions ("there is a black umbrella next to the door"); "of" keeps the phrase going, so
+        "a bottle of shampoo" is about shampoo. A caption that names no vocabulary object gives
+        ``CaptionSubject(None)``.
+        """
+        for piece in _CAPTION_BREAK.split(caption):
+            tokens = [word.lower() for word in _WORD.findall(piece) if word != ","]
+            subject = self._phrase_subject(tokens)
+            if subject is not None:
+                return subject
+        return CaptionSubject(None)
+
+    def object_named(self, text: str) -> str | None:
+        """The canonical vocabulary name ``text`` is about ("black first aid kit" -> "first aid kit")."""
+        return self.caption_subject(text).name
+
+    def _phrase_subject(self, tokens: list[str]) -> CaptionSubject | None:
+        """The last vocabulary name of the first noun phrase of ``tokens``, or None."""
+        starts = {mention.start: mention for mention in self.vocabulary.mentions(tokens)}
+        head: Mention | None = None
+        index = 0
+        while index < len(tokens):
+            mention = starts.get(index)
+            if mention is not None:
+                head, index = mention, mention.end
+                continue
+            word = tokens[index]
+            if head is None and word in _LOCATIVE:
+                return None  # a place comes first; its nouns are no subject
+            if head is not None and word != "of":
+                if word in _CAPTION_CUT or word.isdigit() or word.endswith(("ing", "ed")):
+                    break  # "umbrella leaning on ...", "kit with a red cross", "kit mounted on ..."
+                # Another noun follows the name: it is the head ("pen holder", "hose reel"), and it
+                # is no vocabulary object.
+                return CaptionSubject(None, tuple(tokens[: index + 1]))
+            index += 1
+        if head is None:
+            return None
+        words = tuple(tokens[: head.end])
+        return CaptionSubject(head.canonical, words, tuple(word for word in words if word in HUES))
 
     # --- rooms ---------------------------------------------------------------------------------
 
@@ -345,6 +485,45 @@ class InstructionParser:
             index = chunks[-1][1] if chunks else start
             index = max(index, start)
         return found
+
+    def _pronoun_request(self, tokens: list[str], mentions: list[Mention]) -> int | None:
+        """Where a request for a pronoun starts ("please *find* it", "find them for me"), or None."""
+        protected = {index for m in mentions for index in range(m.start, m.end)}
+        for index in range(len(tokens)):
+            length = self._trigger_at(tokens, index) if index not in protected else 0
+            following = tokens[index + length : index + length + 1]
+            if length and following and following[0] in _REFERRING:
+                return index
+        return None
+
+    def _antecedent(self, clauses: list[_Clause]) -> tuple[ItemRequest, tuple[int, int]] | None:
+        """The object a pronoun refers back to, from the latest clause with noun phrases: its first
+        phrase that names a vocabulary object other than a person ("a red insulated flask", not "the
+        rooms"), else its first unknown one after the subject; None when that clause has neither.
+        The span is in whole-instruction tokens."""
+        for clause in reversed(clauses):
+            tokens = clause.tokens
+            starts = [
+                index
+                for index, token in enumerate(tokens)
+                if (token in _ARTICLES or (parse_count(token) is not None and token != "one"))
+                and (index == 0 or tokens[index - 1] not in DETERMINERS)
+            ]
+            phrases: list[tuple[int, tuple[ItemRequest, tuple[int, int]]]] = []
+            for start, end in zip(starts, [*starts[1:], len(tokens)], strict=False):
+                # A second article opens the next noun phrase ("our guest forgot *a* purple ball").
+                found = self._item(tokens, clause.raw, start, end, clause.mentions, run_on=False)
+                if found is not None and not found[0].indefinite:
+                    phrases.append((start, found))
+            # People are agents, not the thing to find ("the kids hid a rubber duck"), and so is an
+            # unknown noun that opens the clause ("the rangers should have ...").
+            named = [found for _, found in phrases if found[0].name not in (None, *self._people)]
+            unnamed = [found for start, found in phrases if found[0].name is None and start > 0]
+            for item, (start, end) in named[:1] or unnamed[:1]:
+                return item, (start + clause.offset, end + clause.offset)
+            if phrases:
+                return None  # the nearest clause with noun phrases names no object to refer to
+        return None
 
     def _list_items(
         self, tokens: list[str], raw: list[str], mentions: list[Mention]
@@ -431,6 +610,8 @@ class InstructionParser:
             return item, (index, index + 1)  # nouns of the purpose stay incidental ("a pipe")
         head_end = index
         while head_end < end and (tokens[head_end] not in _CUT or _inside(head_end, mentions)):
+            if head_end > index and tokens[head_end] in _SOMEONE:
+                break  # "the umbrella somebody left": a person ends the name, even a vocabulary one
             head_end += 1
         words = tokens[index:head_end]
         if not words or all(word in _PRONOUNS for word in words):
@@ -439,19 +620,24 @@ class InstructionParser:
         if room is not None and room[1] == len(words):
             return None  # "go to the kitchen": a place, not an object
         inside = [m for m in mentions if index <= m.start and m.end <= head_end]
-        if inside:
+        if inside and not _trails_unknown_noun(tokens[inside[-1].end : head_end]):
             head_mention = inside[-1]  # English noun phrases end with their head
             name: str | None = head_mention.canonical
             head = " ".join(tokens[head_mention.start : head_mention.end])
             modifiers = tokens[index : head_mention.start]
         else:
-            name, head, modifiers = None, " ".join(words), []
+            # An unknown head ("hearing protectors" of "orange hearing protectors", which no name
+            # ends): its leading colours are attributes, even a colour that names a fruit, not the head.
+            lead = index
+            while lead < head_end - 1 and tokens[lead] in COLOURS:
+                lead += 1
+            name, head, modifiers = None, " ".join(tokens[lead:head_end]), tokens[index:lead]
         # Nouns before the head are containers or measures ("a bottle of shampoo"), not attributes.
         nouns = {i for m in mentions for i in range(m.start, m.end)}
         attributes = [
             word
             for position, word in enumerate(modifiers, start=index)
-            if word not in VAGUE and word not in DETERMINERS and position not in nouns
+            if word not in VAGUE and word not in DETERMINERS and (position not in nouns or word in COLOURS)
         ]
         attributes += _tail_attributes(tokens[head_end:end], mentions, head_end)
         return (
@@ -465,6 +651,12 @@ class InstructionParser:
             ),
             (index, head_end),
         )
+
+
+def _trails_unknown_noun(words: list[str]) -> bool:
+    """True when content words follow the last vocabulary name of a noun phrase: they are its head
+    ("hearing protectors" after "orange"), so the name is only a modifier."""
+    return any(word.isalpha() and word not in DETERMINERS and word not in VAGUE for word in words)
 
 
 _VERB_CONTEXT = frozenset({"", ",", "to", "i", "we", "you", "they", "please", "let's", "can", "will", "and"})

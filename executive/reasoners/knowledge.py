@@ -241,6 +241,19 @@ class KnowledgeBase:
         use = self.uses.get(name)
         return f"{name}: {use}" if use else name
 
+    def generics(self, name: str) -> frozenset[tuple[str, ...]]:
+        """Keys (see ``text.key_of``) of the generic nouns ``name`` refines in any context.
+
+        ``"rain boots"`` -> ``{("shoe",), ("boot",), ("footwear",)}``: a rain boot is a kind of shoe.
+        """
+        return frozenset(
+            key_of(tokenize(generic))
+            for context in self.contexts
+            for obj in context.objects
+            if obj.name == name
+            for generic in obj.is_a
+        )
+
     def context(self, name: str) -> Context:
         """The context called ``name``.
 

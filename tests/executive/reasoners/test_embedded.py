@@ -7,7 +7,7 @@ import time
 
 import pytest
 
-from executive.plan import ExploreTask, GoToTask, MemoryObject, MemorySummary, Plan, SubtaskEvent
+from executive.plan import ExploreTask, GoToTask, MemoryObject, MemorySummary, Plan, SubtaskEvent, Target
 from executive.reasoners.embedded import EmbeddedReasoner
 from executive.reasoners.protocol import Candidate, Reasoner, ReasonerError
 from skills.embeddings import shared_embedder
@@ -166,6 +166,112 @@ def test_verify_weighs_the_attributes_that_matter(reasoner: EmbeddedReasoner) ->
     assert verdict.node_id == "suit"
 
 
+def test_an_unknown_head_keeps_its_colour_and_is_grounded_by_meaning(reasoner: EmbeddedReasoner) -> None:
+    plan = reasoner.decompose("Bring the grey ear defenders from the workshop.", EMPTY)
+    assert [(target.name, target.attributes) for target in plan.targets] == [("earmuffs", ["grey"])]
+    # With no name near enough, the head itself is the target, never the colour.
+    kneeler = reasoner.decompose("Bring me the green garden kneeler.", EMPTY).targets
+    assert [(target.name, target.attributes) for target in kneeler] == [("garden kneeler", ["green"])]
+
+
+def test_find_it_grounds_the_object_named_before(reasoner: EmbeddedReasoner) -> None:
+    plan = reasoner.decompose("Somebody dropped a green thermos near the stairs. Please find it.", EMPTY)
+    assert [(target.name, target.attributes) for target in plan.targets] == [("thermos", ["green"])]
+
+
+FIRST_AID = Target(
+    name="first aid kit",
+    need="first aid",
+    prompts=["first aid kit", "medical kit", "first-aid kit"],
+)
+UMBRELLA = "black umbrella (waterproof, folding, nylon canopy, curved handle), about 0.89 m tall"
+
+
+def _one(caption: str, label: str = "first aid kit", node_id: str = "obj_5") -> list[Candidate]:
+    return [Candidate(node_id=node_id, label=label, caption=caption, confidence=0.5655)]
+
+
+def test_verify_rejects_a_caption_that_names_another_object_whatever_the_label(
+    reasoner: EmbeddedReasoner,
+) -> None:
+    # The detector scored an umbrella 0.57 for "first aid kit"; the close-up caption says umbrella.
+    verdict = reasoner.verify(FIRST_AID, _one(UMBRELLA))
+    assert verdict.node_id is None
+    assert verdict.scores == {"obj_5": 0.0}
+    assert "umbrella" in verdict.reason and "first aid kit" in verdict.reason
+    # A free-form VLM caption is read the same way.
+    free = reasoner.verify(FIRST_AID, _one("a black umbrella leaning against the wall"))
+    assert free.node_id is None and free.scores["obj_5"] == 0.0
+
+
+def test_verify_accepts_the_object_the_caption_names(reasoner: EmbeddedReasoner) -> None:
+    kit = "white first aid kit (plastic, red cross, first aid), about 0.25 m tall"
+    verdict = reasoner.verify(FIRST_AID, _one(kit, node_id="kit") + _one(UMBRELLA))
+    assert verdict.node_id == "kit"
+    assert verdict.scores["kit"] >= reasoner.params.verify_threshold and verdict.scores["obj_5"] == 0.0
+    # A prompt's synonym ("medical kit") in the caption names the same object.
+    assert reasoner.verify(FIRST_AID, _one("a green medical kit on a shelf")).node_id == "obj_5"
+
+
+def test_verify_accepts_a_synonym_and_a_kind_of_the_target_but_not_a_sibling(
+    reasoner: EmbeddedReasoner,
+) -> None:
+    jacket = Target(name="rain jacket", need="rain", prompts=["rain jacket", "raincoat"])
+    assert reasoner.verify(jacket, _one("yellow raincoat (hooded), about 0.9 m tall", "rain jacket")).node_id
+    # The caption may name only the head noun of the target ("jacket" for a rain jacket) ...
+    assert reasoner.read_caption(jacket, _one("a yellow jacket with a hood")[0]).rejection is None
+    # ... or a kind of it: rain boots are shoes (the KB's is_a), a leather jacket is a jacket.
+    shoes = Target(name="shoes", prompts=["shoes"])
+    assert reasoner.read_caption(shoes, _one("yellow rain boots")[0]).rejection is None
+    plain = Target(name="jacket", prompts=["jacket"])
+    assert reasoner.read_caption(plain, _one("brown leather jacket")[0]).rejection is None
+    # Two kinds of the same thing are different objects.
+    boots = Target(name="rain boots", need="rain", prompts=["rain boots"])
+    assert reasoner.verify(boots, _one("white snow boots (insulated)", "rain boots")).node_id is None
+
+
+def test_verify_scores_the_target_in_the_wrong_colour_low(reasoner: EmbeddedReasoner) -> None:
+    black = Target(name="umbrella", prompts=["black umbrella", "umbrella"], attributes=["black"])
+    white = reasoner.verify(black, _one("white umbrella (folding), about 0.9 m tall", "black umbrella"))
+    assert white.node_id is None
+    assert white.scores["obj_5"] <= reasoner.params.wrong_colour_score
+    assert "white" in white.reason
+    assert reasoner.verify(black, _one(UMBRELLA, "black umbrella")).node_id == "obj_5"
+    # Shading reads black as gray: a neighbouring colour is no contradiction.
+    gray = reasoner.verify(black, _one("gray umbrella (folding), about 0.9 m tall", "black umbrella"))
+    assert gray.node_id == "obj_5"
+
+
+def test_verify_rejects_a_look_alike_the_target_must_avoid(reasoner: EmbeddedReasoner) -> None:
+    boots = Target(
+        name="rain boots",
+        need="rain",
+        prompts=["rain boots"],
+        attributes=["waterproof", "rubber"],
+        avoid=["sneakers", "sandals"],
+    )
+    verdict = reasoner.verify(boots, _one("white canvas sneakers, about 0.12 m tall", "rain boots"))
+    assert verdict.node_id is None and verdict.scores["obj_5"] == 0.0
+    assert "look-alike" in verdict.reason
+
+
+def test_verify_without_a_caption_scores_the_label(reasoner: EmbeddedReasoner) -> None:
+    verdict = reasoner.verify(FIRST_AID, _one(""))
+    assert reasoner.read_caption(FIRST_AID, _one("")[0]).subject is None
+    assert verdict.node_id == "obj_5"
+    assert verdict.scores["obj_5"] == pytest.approx(reasoner._match_score(FIRST_AID, _one("")[0]))
+    # A caption that names no vocabulary object ("pen holder": the head is "holder") rules nothing out.
+    assert reasoner.read_caption(FIRST_AID, _one("black pen holder")[0]).rejection is None
+
+
+def test_verify_of_a_target_outside_the_vocabulary_rejects_only_unrelated_names(
+    reasoner: EmbeddedReasoner,
+) -> None:
+    supplies = Target(name="medical supplies", prompts=["medical supplies"])
+    assert reasoner.read_caption(supplies, _one("white first aid kit")[0]).rejection is None
+    assert reasoner.read_caption(supplies, _one(UMBRELLA)[0]).rejection is not None
+
+
 @pytest.mark.parametrize(
     ("labels", "room"),
     [
@@ -255,3 +361,17 @@ def test_the_lexical_bonus_favours_the_instrument_named_for_the_purpose_verb(
     assert bonus[index("mixer")] > 0.0 and bonus[index("mixing bowl")] > 0.0
     assert bonus[index("cake tin")] == 0.0
     assert float(bonus.max()) <= reasoner.params.lexical_weight * reasoner.params.lexical_cap
+
+
+@pytest.mark.parametrize(
+    ("name", "caption"),
+    [
+        ("measuring tape", "firewood bundle (dry, split logs), about 0.3 m tall"),
+        ("hammer", "brown package (cardboard, taped), about 0.3 m tall"),
+    ],
+)
+def test_a_caption_of_an_object_outside_the_vocabulary_is_not_the_target(reasoner, name, caption) -> None:
+    # The detector label always matches the prompt; only the caption says what the object is.
+    target = Target(name=name, prompts=[name])
+    candidate = Candidate(node_id="obj_1", label=name, caption=caption, confidence=0.7)
+    assert reasoner.verify(target, [candidate]).node_id is None

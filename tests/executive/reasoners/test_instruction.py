@@ -4,7 +4,14 @@ from __future__ import annotations
 
 import pytest
 
-from executive.reasoners.instruction import InstructionParser, ItemRequest, ParsedInstruction, purpose_phrase
+from executive.reasoners.instruction import (
+    CaptionSubject,
+    InstructionParser,
+    ItemRequest,
+    ParsedInstruction,
+    colours_agree,
+    purpose_phrase,
+)
 from executive.reasoners.knowledge import default_knowledge
 
 
@@ -134,3 +141,88 @@ def test_a_list_after_a_colon_says_what_ready_means(parser: InstructionParser) -
     assert "suit" not in {m.canonical for m in parsed.mentions}  # whole words only
     # A colon without a preceding "ready" request does not turn a clause into items.
     assert parser.parse("Note: umbrellas are great.").items == ()
+
+
+@pytest.mark.parametrize(
+    ("instruction", "expected"),
+    [
+        ("My neighbour dropped off a blue wool scarf this morning. Could you find it?", [("scarf", ("blue",), 1)]),
+        ("Two folding chairs were left in the garden shed. Please find them.", [("folding chair", (), 2)]),
+        # People are agents, not the antecedent; the object after them is.
+        ("The kids hid a squeaky rubber duck somewhere upstairs. Can you find it for me?",
+         [("rubber duck", ("squeaky",), 1)]),
+        # A second article opens the next noun phrase.
+        ("Our guest forgot a purple beach ball yesterday; please find it.", [("beach ball", ("purple",), 1)]),
+    ],
+)  # fmt: skip
+def test_a_pronoun_request_refers_back_to_the_object_named_before(
+    parser: InstructionParser, instruction: str, expected: list[tuple[str, tuple[str, ...], int]]
+) -> None:
+    parsed = parser.parse(instruction)
+    assert _items(parsed) == expected
+    assert expected[0][0] not in parsed.incidental
+
+
+def test_a_pronoun_after_a_request_is_no_second_item(parser: InstructionParser) -> None:
+    assert _items(parser.parse("Find the hammer. Then bring it to the garage.")) == [("hammer", (), 1)]
+    # The nearest clause names only an unknown subject: no antecedent, the context decides.
+    parsed = parser.parse("The plumbers should have spare parts. Please find them.")
+    assert parsed.items == ()
+    assert parser.parse("Find it.").items == ()
+
+
+@pytest.mark.parametrize(
+    ("instruction", "expected"),
+    [
+        ("Grab the umbrella somebody left by the door.", [("umbrella", (), 1)]),
+        ("Find the lunch box someone packed for me.", [("lunch box", (), 1)]),
+        ("Bring me the book you lent me.", [("book", (), 1)]),
+    ],
+)
+def test_a_person_after_the_noun_ends_its_name(
+    parser: InstructionParser, instruction: str, expected: list[tuple[str, tuple[str, ...], int]]
+) -> None:
+    assert _items(parser.parse(instruction)) == expected
+
+
+def test_a_colour_before_an_unknown_head_is_an_attribute(parser: InstructionParser) -> None:
+    ear = parser.parse("Find the yellow ear defenders.").items[0]
+    assert (ear.name, ear.head, ear.attributes) == (None, "ear defenders", ("yellow",))
+    # "orange" is also a fruit of the vocabulary: before another noun it is the colour.
+    pump = parser.parse("Fetch the orange tyre inflator from the car.").items[0]
+    assert (pump.name, pump.head, pump.attributes) == (None, "tyre inflator", ("orange",))
+    # Before a known head the fruit name is kept as the colour attribute too.
+    assert _items(parser.parse("Find the orange towel.")) == [("towel", ("orange",), 1)]
+    assert _items(parser.parse("Find an orange.")) == [("orange", (), 1)]
+
+
+@pytest.mark.parametrize(
+    ("caption", "subject"),
+    [
+        ("black umbrella (waterproof, folding, nylon canopy, curved handle), about 0.89 m tall",
+         CaptionSubject("umbrella", ("black", "umbrella"), ("black",))),
+        ("a black umbrella leaning on the wall", CaptionSubject("umbrella", ("a", "black", "umbrella"), ("black",))),
+        ("There is a yellow raincoat next to the door",
+         CaptionSubject("rain jacket", ("there", "is", "a", "yellow", "raincoat"), ("yellow",))),
+        ("a first aid kit mounted on the wall", CaptionSubject("first aid kit", ("a", "first", "aid", "kit"))),
+        ("a bottle of shampoo", CaptionSubject("shampoo", ("a", "bottle", "of", "shampoo"))),
+        # A place first, then the object: the place's nouns are no subject.
+        ("on the table, a red flask", CaptionSubject("thermos", ("a", "red", "flask"), ("red",))),
+        # The head is an unknown noun after a name: no vocabulary object.
+        ("black pen holder", CaptionSubject(None, ("black", "pen", "holder"))),
+        ("something blurry", CaptionSubject(None)),
+        ("", CaptionSubject(None)),
+    ],
+)  # fmt: skip
+def test_caption_subject_finds_the_object_a_caption_is_about(
+    parser: InstructionParser, caption: str, subject: CaptionSubject
+) -> None:
+    assert parser.caption_subject(caption) == subject
+
+
+def test_colours_agree_with_their_neighbours_only() -> None:
+    assert colours_agree("black", "black") and colours_agree("black", "gray")
+    assert colours_agree("red", "maroon") and colours_agree("blue", "navy")
+    assert not colours_agree("black", "white")
+    assert not colours_agree("red", "green")
+    assert colours_agree("striped", "white")  # a pattern is no hue

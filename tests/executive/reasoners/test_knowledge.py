@@ -74,6 +74,12 @@ def test_hierarchical_and_look_alike_knowledge(kb: KnowledgeBase) -> None:
     assert "waterproof" in boots.attributes
 
 
+def test_generics_collect_the_nouns_an_object_refines_in_every_context(kb: KnowledgeBase) -> None:
+    assert {("shoe",), ("boot",), ("footwear",)} <= kb.generics("rain boots")
+    assert ("jacket",) in kb.generics("suit")
+    assert kb.generics("toaster") == frozenset()
+
+
 def test_unseen_concepts_stay_out_of_the_kb(kb: KnowledgeBase) -> None:
     # The unseen evaluation set must remain unseen: none of its answers is a KB object or cue.
     unseen_answers = {
