@@ -40,8 +40,9 @@ unit: $(STAMP)
 	$(VENV)/bin/pytest -n 2 tests
 
 # The benchmark pipeline end to end (issue 8): the smoke suite, three methods, one trial, two
-# workers, checked by sim.bench_check (no episode lost, repeated or crashed; the oracle succeeds;
-# under 3 minutes). Its numbers are not results (docs/benchmark.md).
+# workers, checked by sim.bench_check (no episode lost, repeated or crashed; the oracle succeeds).
+# The wall time is printed, not asserted (speed belongs to benchmarks, not to pass/fail checks).
+# Its numbers are not results (docs/benchmark.md).
 SMOKE_OUT := runs/bench-smoke
 SMOKE_METHODS := vlnav,frontier,oracle
 
@@ -51,7 +52,7 @@ bench-smoke: $(STAMP)
 	$(VENV)/bin/vlnav bench smoke --methods $(SMOKE_METHODS) --trials 1 --workers 2 --no-progress \
 		--out $(SMOKE_OUT) && \
 	$(PY) -m sim.bench_check $(SMOKE_OUT) --suites smoke --methods $(SMOKE_METHODS) --trials 1 \
-		--must-succeed oracle --started $$started --max-wall-s 180
+		--must-succeed oracle --started $$started
 
 test: lint unit bench-smoke
 
