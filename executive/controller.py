@@ -16,9 +16,9 @@ a running subtask that serves only given-up targets is preempted (and replanned)
 compiled without the work for given-up targets, and the mission goes on with the others. It ends
 when every target is reported or given up: FAILED with cause ``timeout`` if any was given up.
 
-A candidate the robot fails to reach or report ``max_go_to_failures`` times for one target is
-rejected for that target (a ``candidate_dropped`` event): the planner then explores on instead of
-sending the robot back to the same node until the deadline.
+A candidate the robot fails to plan to, find a view of or report ``max_go_to_failures`` times
+for one target is rejected for that target (a ``candidate_dropped`` event): the planner then
+explores on instead of sending the robot back to the same node until the deadline.
 """
 
 from __future__ import annotations
@@ -62,6 +62,11 @@ from trees.subtrees.mission import swap_subtask
 
 log = logging.getLogger(__name__)
 
+_NODE_FAILURES = ("ComputePathToGoal", "SelectApproachGoal", "ReportTarget")
+"""The go_to steps whose failure counts against the node (``max_go_to_failures``): no path to it,
+no place to see it from, no report from where the robot got. A path found blocked on the way
+(``IsPathClear``) or a stuck robot (``FollowPath``, with its own recovery) does not."""
+
 # Mission times are float sums of tick periods (ten 0.1 s ticks make 0.9999999999999999 s): a
 # shortfall this small is rounding, not time still to wait, seconds.
 _TIME_EPS_S = 1e-9
@@ -84,8 +89,9 @@ class ControllerParams:
             name or one of whose prompts is ``name`` (case- and space-insensitive) and that is not
             reported ``seconds`` of mission time after the start is given up (module docstring).
         max_go_to_failures: a candidate whose ``go_to`` for one target failed this many times
-            (no path, no view of it, no report) is rejected for that target, so the planner
-            moves on instead of sending the robot back to it until the deadline.
+            at a step that concerns the node (no path to it, no view of it, no report: see
+            ``_NODE_FAILURES``) is rejected for that target, so the planner moves on instead of
+            sending the robot back to it until the deadline.
     """
 
     sim_latency_s: float | None = 1.0
@@ -352,6 +358,8 @@ class PlanController:
 
     def _count_go_to_failure(self, subtask: GoToTask, reason: str) -> None:
         """Count a failed ``go_to``; at the limit reject its node for that target (module docstring)."""
+        if not reason.startswith(_NODE_FAILURES):
+            return  # a path blocked by what the robot just mapped says nothing about the node
         key = (subtask.target, subtask.node_id)
         failures = self.go_to_failures.get(key, 0) + 1
         self.go_to_failures[key] = failures

@@ -494,3 +494,24 @@ def test_a_candidate_that_keeps_failing_its_go_to_is_dropped_for_that_target(mak
     # The planner no longer sees it as the umbrella's candidate, so it explores on.
     assert mission.controller.candidate_for([UMBRELLA]) is None
     assert mission.controller.go_to_failures == {("umbrella", node): 3}
+
+
+@pytest.mark.parametrize(
+    ("reason", "counted"),
+    [
+        ("ComputePathToGoal: NO_PATH: scripted", True),
+        ("ReportTarget:umbrella: umbrella is not in line of sight on the map: not reported", True),
+        ("SelectApproachGoal: nothing verified", True),
+        ("IsPathClear: blocked at (5.99, 9.46)", False),  # the map changed, not the node
+        ("FollowPath: no progress for 6 s", False),  # stuck: the recovery's business
+    ],
+)
+def test_only_failures_about_the_node_count_towards_dropping_it(make_ctx, reason, counted) -> None:
+    mission = Mission(make_ctx, ScriptedReasoner(), ControllerParams(max_go_to_failures=2), start=False)
+    node = mission.add_node("umbrella", 0.9, (4.0, 1.05), caption="navy umbrella")
+    go_to = GoToTask(target="umbrella", node_id=node)
+    for _ in range(2):
+        mission.controller._count_go_to_failure(go_to, reason)
+    dropped = mission.ctx.semantic.graph.object(node).status == ObjectStatus.REJECTED
+    assert dropped == counted
+    assert mission.controller.go_to_failures == ({("umbrella", node): 2} if counted else {})
