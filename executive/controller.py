@@ -92,6 +92,8 @@ class ControllerParams:
             at a step that concerns the node (no path to it, no view of it, no report: see
             ``_NODE_FAILURES``) is rejected for that target, so the planner moves on instead of
             sending the robot back to it until the deadline.
+        max_go_to_attempts: ... and one whose ``go_to`` failed this many times for any reason
+            (paths found blocked on the way included).
     """
 
     sim_latency_s: float | None = 1.0
@@ -101,6 +103,7 @@ class ControllerParams:
     hold_s: float = 3.0
     target_budgets_s: tuple[tuple[str, float], ...] = ()
     max_go_to_failures: int = 3
+    max_go_to_attempts: int = 6
 
 
 class PlannerVerifier:
@@ -175,7 +178,9 @@ class PlanController:
         self.unmatched_budgets: list[str] = []
         """Budget names that matched no target of the first plan."""
         self.go_to_failures: dict[tuple[str, str], int] = {}
-        """``(target, node id)`` -> failed ``go_to`` subtasks so far."""
+        """``(target, node id)`` -> ``go_to`` subtasks failed at a step about the node so far."""
+        self.go_to_attempts_failed: dict[tuple[str, str], int] = {}
+        """``(target, node id)`` -> ``go_to`` subtasks failed for any reason so far."""
         self._t0 = 0.0
 
     # --- MissionController -------------------------------------------------------------------
@@ -358,12 +363,16 @@ class PlanController:
 
     def _count_go_to_failure(self, subtask: GoToTask, reason: str) -> None:
         """Count a failed ``go_to``; at the limit reject its node for that target (module docstring)."""
-        if not reason.startswith(_NODE_FAILURES):
-            return  # a path blocked by what the robot just mapped says nothing about the node
         key = (subtask.target, subtask.node_id)
-        failures = self.go_to_failures.get(key, 0) + 1
-        self.go_to_failures[key] = failures
-        if failures < self.params.max_go_to_failures:
+        attempts = self.go_to_attempts_failed.get(key, 0) + 1
+        self.go_to_attempts_failed[key] = attempts
+        failures = self.go_to_failures.get(key, 0)
+        if reason.startswith(_NODE_FAILURES):
+            failures += 1
+            self.go_to_failures[key] = failures
+        # A path blocked by what the robot just mapped says little about the node; only many of
+        # them in a row (the same approach failing again and again) give it up.
+        if failures < self.params.max_go_to_failures and attempts < self.params.max_go_to_attempts:
             return
         graph = self.ctx.need_semantic().graph
         try:
@@ -378,6 +387,7 @@ class PlanController:
             target=subtask.target,
             node=subtask.node_id,
             failures=failures,
+            attempts=attempts,
             reason=reason[:200],
         )
 

@@ -28,7 +28,6 @@ from typing import Any, Generic, TypeVar
 import pydantic
 
 from executive.plan import (
-    GoToTask,
     MemorySummary,
     Plan,
     SubtaskEvent,
@@ -112,7 +111,6 @@ class TaskPlanner:
         self.plan: Plan | None = None
         self.calls: list[dict[str, Any]] = []
         self.fallback_count = 0
-        self.unreachable_nodes: set[str] = set()
 
     # --- public API ----------------------------------------------------------------------------
 
@@ -124,7 +122,6 @@ class TaskPlanner:
         """
         with self._lock:
             self.instruction = instruction
-            self.unreachable_nodes.clear()
 
             def ask(backend: Reasoner, feedback: str | None) -> Plan:
                 return backend.decompose(instruction, memory, feedback=feedback)
@@ -141,8 +138,9 @@ class TaskPlanner:
     def replan(self, event: SubtaskEvent, memory: MemorySummary) -> Plan:
         """The next plan after ``event`` on the updated ``memory``; becomes the current plan.
 
-        A ``go_to`` that failed for any reason but a rejection marks its node unreachable: it is
-        shown to the reasoner as rejected from then on.
+        A candidate that keeps failing its ``go_to`` is rejected in the memory itself (for that
+        target, by ``executive.controller``), so the reasoner, the executive's candidate check and
+        the summary all see the same thing.
 
         Raises:
             PlannerError: NO_PLAN before ``first_plan``; FALLBACK_FAILED when no backend gave a
@@ -150,18 +148,12 @@ class TaskPlanner:
         """
         with self._lock:
             plan, instruction = self._current()
-            subtask = event.subtask
-            if isinstance(subtask, GoToTask) and event.outcome == "failed":
-                node = next((obj for obj in memory.objects if obj.node_id == subtask.node_id), None)
-                if node is not None and node.status == "candidate":
-                    self.unreachable_nodes.add(subtask.node_id)
-            view = self._memory_view(memory)
 
             def ask(backend: Reasoner, feedback: str | None) -> Plan:
-                return backend.replan(instruction, plan, view, event, feedback=feedback)
+                return backend.replan(instruction, plan, memory, event, feedback=feedback)
 
             def check(answer: Plan) -> None:
-                check_against_memory(answer, view)
+                check_against_memory(answer, memory)
                 kept = {normalise_name(target.name) for target in answer.targets}
                 dropped = [
                     t.name
@@ -175,8 +167,7 @@ class TaskPlanner:
                 "instruction": instruction,
                 "plan": _dump(plan),
                 "event": event.model_dump(mode="json"),
-                "unreachable_nodes": sorted(self.unreachable_nodes),
-                **self._memory_record(view),
+                **self._memory_record(memory),
             }
             self.plan = self._ask("replan", inputs, ask, check, _dump)
             return self.plan
@@ -258,18 +249,6 @@ class TaskPlanner:
             resolved = fallback()
         self._fallback = resolved
         return resolved
-
-    def _memory_view(self, memory: MemorySummary) -> MemorySummary:
-        """``memory`` with unreachable candidates shown as rejected."""
-        if not self.unreachable_nodes:
-            return memory
-        objects = [
-            obj.model_copy(update={"status": "rejected"})
-            if obj.node_id in self.unreachable_nodes and obj.status == "candidate"
-            else obj
-            for obj in memory.objects
-        ]
-        return memory.model_copy(update={"objects": objects})
 
     def _memory_record(self, memory: MemorySummary) -> dict[str, Any]:
         return {"memory": memory.model_dump(mode="json")} if self.params.record_memory else {}

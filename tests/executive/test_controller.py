@@ -506,12 +506,16 @@ def test_a_candidate_that_keeps_failing_its_go_to_is_dropped_for_that_target(mak
         ("FollowPath: no progress for 6 s", False),  # stuck: the recovery's business
     ],
 )
-def test_only_failures_about_the_node_count_towards_dropping_it(make_ctx, reason, counted) -> None:
-    mission = Mission(make_ctx, ScriptedReasoner(), ControllerParams(max_go_to_failures=2), start=False)
+def test_failures_about_the_node_drop_it_sooner_than_blocked_paths(make_ctx, reason, counted) -> None:
+    params = ControllerParams(max_go_to_failures=2, max_go_to_attempts=4)
+    mission = Mission(make_ctx, ScriptedReasoner(), params, start=False)
     node = mission.add_node("umbrella", 0.9, (4.0, 1.05), caption="navy umbrella")
     go_to = GoToTask(target="umbrella", node_id=node)
-    for _ in range(2):
+    statuses = []
+    for _ in range(4):
         mission.controller._count_go_to_failure(go_to, reason)
-    dropped = mission.ctx.semantic.graph.object(node).status == ObjectStatus.REJECTED
-    assert dropped == counted
-    assert mission.controller.go_to_failures == ({("umbrella", node): 2} if counted else {})
+        statuses.append(mission.ctx.semantic.graph.object(node).status == ObjectStatus.REJECTED)
+    # Dropped at the 2nd failure about the node, or at the 4th failure of any kind.
+    assert statuses == ([False, True, True, True] if counted else [False, False, False, True])
+    [(_, dropped)] = mission.named("candidate_dropped")
+    assert dropped["attempts"] == (2 if counted else 4)

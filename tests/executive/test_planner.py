@@ -203,7 +203,9 @@ def test_replan_rules_tick_by_tick(embedded: EmbeddedReasoner) -> None:
     assert all(call["valid"] for call in planner.calls)
 
 
-def test_an_unreachable_candidate_is_not_retried(embedded: EmbeddedReasoner) -> None:
+def test_a_failed_candidate_is_skipped_once_and_dropping_it_is_left_to_the_memory(
+    embedded: EmbeddedReasoner,
+) -> None:
     planner = TaskPlanner(embedded)
     memory = MemorySummary(
         objects=[_obj("umb_1", "umbrella", confidence=0.9), _obj("umb_2", "umbrella", confidence=0.3)]
@@ -212,14 +214,19 @@ def test_an_unreachable_candidate_is_not_retried(embedded: EmbeddedReasoner) -> 
     assert _kinds(first) == [("go_to", "umbrella", "umb_1")]
     failed = SubtaskEvent(subtask=first.subtasks[0], outcome="failed", reason="no path")
     assert _kinds(planner.replan(failed, memory)) == [("go_to", "umbrella", "umb_2")]
+    # The planner keeps no list of its own: while the memory still shows umb_1 as a candidate it
+    # is the best one again (the controller rejects it in the memory once it keeps failing).
     explored = SubtaskEvent(
         subtask=ExploreTask(prompts=["umbrella"], for_targets=["umbrella"]), outcome="succeeded"
     )
-    assert _kinds(planner.replan(explored, memory)) == [
-        ("go_to", "umbrella", "umb_2")
-    ]  # umb_1 stays excluded
-    assert planner.unreachable_nodes == {"umb_1"}
-    assert planner.calls[-1]["inputs"]["unreachable_nodes"] == ["umb_1"]
+    assert _kinds(planner.replan(explored, memory)) == [("go_to", "umbrella", "umb_1")]
+    dropped = MemorySummary(
+        objects=[
+            _obj("umb_1", "umbrella", confidence=0.9, status="rejected"),
+            _obj("umb_2", "umbrella", confidence=0.3),
+        ]
+    )
+    assert _kinds(planner.replan(explored, dropped)) == [("go_to", "umbrella", "umb_2")]
 
 
 def test_verify_answers_are_checked_against_the_candidates() -> None:
