@@ -35,3 +35,33 @@ def test_a_resolved_frontier_and_other_goals_are_left_alone(make_ctx) -> None:
         leaf.tick_once()
         assert leaf.status == Status.SUCCESS
     assert ctx.blacklist.entries == []
+
+
+def test_a_reached_instance_point_and_its_neighbours_are_retired(make_ctx) -> None:
+    from memory.images import ImageMemory
+    from memory.scene_graph import SceneGraph
+    from skills.instances import Detection, InstancePool, RetireReason
+    from skills.scoring import VLScoreBook
+    from trees.semantic import SemanticMemory
+
+    ctx = make_ctx()
+    events = []
+    ctx.emit = lambda event, /, **data: events.append((event, data))
+    pool = InstancePool()
+    pool.add([Detection(3.0, 3.0, 0.9, "first aid kit"), Detection(3.6, 3.0, 0.8, "medical kit")], 0.0)
+    pool.add([Detection(8.0, 8.0, 0.9, "first aid kit")], 0.0)
+    grid = ctx.grid
+    ctx.semantic = SemanticMemory(
+        None, SceneGraph(), pool, VLScoreBook(grid.shape, grid.resolution, grid.origin), ImageMemory(None)
+    )
+    far = [p.id for p in pool.active() if p.xy[0] > 5.0]
+    py_trees.blackboard.Blackboard.set(ctx.keys.goal, Goal((3.0, 3.0), GoalSource.INSTANCE))
+    leaf = MarkGoalVisited(ctx, radius_m=1.0)
+    leaf.tick_once()
+    assert leaf.status == Status.SUCCESS
+    # Both points by the goal are used up; the far one stays a goal for later.
+    assert [p.id for p in pool.active()] == far
+    assert {r.reason for r in pool.retired()} == {RetireReason.REACHED} and len(pool.retired()) == 2
+    [(event, data)] = events
+    assert event == "instances_retired" and data["reason"] == "reached" and len(data["points"]) == 2
+    assert ctx.blacklist.entries == []
