@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 import logging
 import math
@@ -121,6 +122,8 @@ class VisibilityGraphPlanner:
         )
         if isinstance(ep, PlanResult):
             return ep
+        if ep.goal_snapped:
+            ep = self._snap_goal_to_start_side(ep, goal_xy, attempt)
         direct = float(graph.edge_costs(costmap, ep.start[None], ep.goal[None], attempt)[0])
         direct_len = float(np.linalg.norm(ep.goal - ep.start))
         if ep.start_cell == ep.goal_cell or (math.isfinite(direct) and direct <= direct_len):
@@ -333,6 +336,34 @@ class VisibilityGraphPlanner:
         return PlanResult.success(
             result.path, f"grid A* fallback; {result.message}" if result.message else "grid A* fallback"
         )
+
+    def _snap_goal_to_start_side(self, ep: Endpoints, goal_xy: npt.ArrayLike, attempt: bool) -> Endpoints:
+        """A snapped goal moved to the nearest cell (within the snap radius) the start can reach.
+
+        The nearest traversable cell to a goal inside an obstacle can lie on the far side of a
+        wall: a reachable one a little farther away is what the caller wants. Unchanged when the
+        snapped cell is reachable or no reachable cell is within the radius.
+        """
+        labels = self._components(attempt)
+        want = labels[ep.start_cell]
+        if labels[ep.goal_cell] == want:
+            return ep
+        rc = self.costmap.to_grid(np.asarray(goal_xy, dtype=np.float64).reshape(2))
+        radius = self.params.goal_snap_radius_m / self.costmap.resolution
+        h, w = labels.shape
+        reach = math.ceil(radius) + 1
+        r0, r1 = max(int(rc[0]) - reach, 0), min(int(rc[0]) + reach + 1, h)
+        c0, c1 = max(int(rc[1]) - reach, 0), min(int(rc[1]) + reach + 1, w)
+        if r0 >= r1 or c0 >= c1:
+            return ep
+        rows, cols = np.mgrid[r0:r1, c0:c1]
+        dist = np.hypot(rows + 0.5 - rc[0], cols + 0.5 - rc[1])
+        ok = (labels[r0:r1, c0:c1] == want) & (dist <= radius)
+        if not ok.any():
+            return ep
+        flat = int(np.argmin(np.where(ok, dist, np.inf)))
+        cell = (int(rows.flat[flat]), int(cols.flat[flat]))
+        return dataclasses.replace(ep, goal=np.array([cell[0] + 0.5, cell[1] + 0.5]), goal_cell=cell)
 
     def _components(self, attempt: bool) -> npt.NDArray[np.int32]:
         """4-connected components of the traversable cells (what 8-moves without corner cutting connect)."""

@@ -270,3 +270,18 @@ def test_updates_without_changes_and_with_a_new_geometry() -> None:
     planner.update(bigger, GridUpdate(slice(0, 1), slice(0, 1), np.array([[0, 0]])))  # new shape: rebuilt
     assert planner.costmap.shape == (80, 80) and planner.graph.node_count == 0
     assert planner.plan((0.5, 0.5), (7.5, 7.5)).message == "direct"
+
+
+def test_a_goal_in_a_wall_snaps_to_the_side_the_robot_can_reach() -> None:
+    grid = OccupancyGrid((40, 40), RES)
+    grid.state[:] = FREE
+    grid.state[:, 20] = OCCUPIED  # splits the map; inflated, cols 19..21 are blocked
+    planner = VisibilityGraphPlanner(PlannerParams(robot_radius_m=0.15, goal_snap_radius_m=0.5))
+    planner.update(grid)
+    goal = (2.07, 2.05)  # col 20.7: the nearest free cell is col 22, across the wall
+    from_west = planner.plan((0.5, 2.0), goal)
+    assert from_west.ok, from_west.message
+    assert planner.costmap.to_grid(from_west.path[-1])[1] < 19.0  # ends on the west side
+    assert_collision_free(planner, from_west.path)
+    from_east = planner.plan((3.5, 2.0), goal)
+    assert from_east.ok and planner.costmap.to_grid(from_east.path[-1])[1] > 21.0
