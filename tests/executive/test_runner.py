@@ -66,6 +66,7 @@ def test_same_seed_same_record(tmp_path, scene_file) -> None:
         )
         record = run_in_simulation(config).record.to_json()
         record.pop("wall_s")
+        record["extra"].pop("tick_overruns", None)  # wall-clock, not behaviour
         records.append(record)
     assert records[0] == records[1]
 
@@ -144,8 +145,9 @@ def test_instruction_mission_finds_reports_and_replays_the_same(tmp_path) -> Non
     reported = [e for e in events if e["event"] == "target_reported"]
     assert [e["node"] for e in reported] == [report["node"]]
     first, second = record.to_json(), _rain_run(tmp_path, "b").record.to_json()
-    first.pop("wall_s")
-    second.pop("wall_s")
+    for record in (first, second):
+        record.pop("wall_s")
+        record["extra"].pop("tick_overruns", None)  # wall-clock, not behaviour
     assert first == second
 
 
