@@ -93,7 +93,7 @@ class ControllerParams:
             ``_NODE_FAILURES``) is rejected for that target, so the planner moves on instead of
             sending the robot back to it until the deadline.
         max_go_to_attempts: ... and one whose ``go_to`` failed this many times for any reason
-            (paths found blocked on the way included).
+            (paths found blocked on the way included; default 10).
     """
 
     sim_latency_s: float | None = 1.0
@@ -103,7 +103,7 @@ class ControllerParams:
     hold_s: float = 3.0
     target_budgets_s: tuple[tuple[str, float], ...] = ()
     max_go_to_failures: int = 3
-    max_go_to_attempts: int = 6
+    max_go_to_attempts: int = 10
 
 
 class PlannerVerifier:

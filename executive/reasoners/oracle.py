@@ -12,7 +12,16 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from executive.plan import GoToTask, MemorySummary, Plan, Subtask, SubtaskEvent, Target, is_satisfied
+from executive.plan import (
+    ExploreTask,
+    GoToTask,
+    MemorySummary,
+    Plan,
+    Subtask,
+    SubtaskEvent,
+    Target,
+    is_satisfied,
+)
 from executive.reasoners.protocol import Candidate, ReasonerError, Verification
 from executive.reasoners.symbolic import next_subtasks
 
@@ -98,6 +107,11 @@ class OracleReasoner:
                 subtasks.append(GoToTask(target=target.name, node_id=stop.node_id, pose=None))
             else:
                 lost.append(target)
-        # A known node that left the candidates (it failed as a goal): search for that target.
-        subtasks.extend(task for task in next_subtasks(lost, memory) if task.kind == "explore")
+        # A known node that left the candidates (it failed as a goal too often): that target is
+        # searched for like any other, by the symbolic rules (other candidates, else explore).
+        fallback = next_subtasks(lost, memory)
+        if lost and not fallback:
+            prompts = list(dict.fromkeys(prompt for target in lost for prompt in target.prompts))
+            fallback = [ExploreTask(prompts=prompts, for_targets=[target.name for target in lost])]
+        subtasks.extend(fallback)
         return Plan(targets=targets, subtasks=subtasks, done=not subtasks, reasoning="known target positions")

@@ -47,6 +47,18 @@ def test_a_known_node_that_left_the_candidates_sends_its_target_exploring() -> N
     assert plan.subtasks[1].for_targets == ["umbrella"]
 
 
+def test_a_target_whose_known_node_was_dropped_goes_to_another_candidate() -> None:
+    # obj_3 is a second umbrella the detector found; with obj_1 dropped it is the one to check.
+    plan = OracleReasoner(STOPS).decompose(
+        "anything", _memory(obj_1="rejected", obj_2="candidate", obj_3="candidate")
+    )
+    assert plan.subtasks == [
+        GoToTask(target="rain boots", node_id="obj_2"),
+        GoToTask(target="umbrella", node_id="obj_3"),
+    ]
+    assert not plan.done
+
+
 def test_verification_picks_the_known_node_and_nothing_else() -> None:
     oracle = OracleReasoner(STOPS)
     umbrella = oracle.targets()[1]
