@@ -41,6 +41,9 @@ class MethodSpec:
         candidate: when a detection stops exploration.
         value_map: the method keeps a VLFM value map.
         oracle: targets and their positions come from the ground truth (simulation only).
+        max_go_to_attempts: failed ``go_to`` subtasks of any kind after which a candidate is
+            given up (``ControllerParams.max_go_to_attempts``). The oracle plans through space
+            it has not mapped, so its paths are found blocked on the way far more often.
     """
 
     name: str
@@ -52,6 +55,7 @@ class MethodSpec:
     candidate: CandidateParams = field(default_factory=CandidateParams)
     value_map: bool = False
     oracle: bool = False
+    max_go_to_attempts: int = 10
 
 
 _REPORT_ON_DETECTION = CandidateParams(min_confidence=0.5, strong_confidence=0.5, need_caption=False)
@@ -83,7 +87,12 @@ METHODS: dict[str, MethodSpec] = {
         candidate=_REPORT_ON_DETECTION,
     ),
     "oracle": MethodSpec(
-        "oracle", literal_targets=False, policy="closest", candidate=_REPORT_ON_DETECTION, oracle=True
+        "oracle",
+        literal_targets=False,
+        policy="closest",
+        candidate=_REPORT_ON_DETECTION,
+        oracle=True,
+        max_go_to_attempts=40,
     ),
 }
 

@@ -324,7 +324,11 @@ def build_plan_mission(
         slot,
         policy,
         worker,
-        ControllerParams(sim_latency_s=reasoner_latency_s, target_budgets_s=target_budgets_s),
+        ControllerParams(
+            sim_latency_s=reasoner_latency_s,
+            target_budgets_s=target_budgets_s,
+            max_go_to_attempts=method.max_go_to_attempts,
+        ),
     )
     return root, controller
 
