@@ -111,13 +111,14 @@ RAIN_SCENE = {
 RAIN = "It is raining outside. Find me an umbrella."
 
 
-def _rain_run(tmp_path, name):
+def _rain_run(tmp_path, name, method="vlnav"):
     scene = tmp_path / "hall_and_study.yaml"
     scene.write_text(yaml.safe_dump(RAIN_SCENE))
     config = SimRunConfig(
         scene=str(scene),
         instruction=RAIN,
         targets=("umbrella",),
+        method=method,
         viz="none",
         out=tmp_path / name,
         time_limit_s=120.0,
@@ -152,19 +153,7 @@ def test_instruction_mission_finds_reports_and_replays_the_same(tmp_path) -> Non
 
 
 def test_the_oracle_drives_to_the_known_target_through_unmapped_space(tmp_path) -> None:
-    scene = tmp_path / "hall_and_study.yaml"
-    scene.write_text(yaml.safe_dump(RAIN_SCENE))
-    config = SimRunConfig(
-        scene=str(scene),
-        instruction=RAIN,
-        targets=("umbrella",),
-        method="oracle",
-        viz="none",
-        out=tmp_path / "oracle",
-        time_limit_s=120.0,
-        seed=1,
-    )
-    record = run_in_simulation(config).record
+    record = _rain_run(tmp_path, "oracle", method="oracle").record
     assert record.success and record.extra["matched"] == {"umbrella": "umbrella_1"}, record.extra
     assert record.extra["targets"] == ["umbrella"]
     events = [json.loads(line) for line in (tmp_path / "oracle" / "events.jsonl").read_text().splitlines()]
