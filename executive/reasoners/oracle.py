@@ -13,7 +13,6 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from executive.plan import (
-    ExploreTask,
     GoToTask,
     MemorySummary,
     Plan,
@@ -109,9 +108,6 @@ class OracleReasoner:
                 lost.append(target)
         # A known node that left the candidates (it failed as a goal too often): that target is
         # searched for like any other, by the symbolic rules (other candidates, else explore).
-        fallback = next_subtasks(lost, memory)
-        if lost and not fallback:
-            prompts = list(dict.fromkeys(prompt for target in lost for prompt in target.prompts))
-            fallback = [ExploreTask(prompts=prompts, for_targets=[target.name for target in lost])]
-        subtasks.extend(fallback)
+        # (An unsatisfied target always gets one: a go_to to a candidate, else an explore.)
+        subtasks.extend(next_subtasks(lost, memory))
         return Plan(targets=targets, subtasks=subtasks, done=not subtasks, reasoning="known target positions")

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -120,18 +121,43 @@ def _nearest_traversable(
     costmap: Costmap, attempt_unknown: bool, rc: FloatArray, radius: float
 ) -> tuple[int, int] | None:
     """The traversable cell whose centre is nearest to ``rc`` within ``radius`` cells (None if none)."""
+
+    def traversable(rows: slice, cols: slice) -> npt.NDArray[np.bool_]:
+        window = ~costmap.blocked[rows, cols]
+        return window if attempt_unknown else window & ~costmap.unknown[rows, cols]
+
+    return nearest_cell(traversable, costmap.shape, rc, radius)
+
+
+def nearest_cell(
+    allowed: Callable[[slice, slice], npt.NDArray[np.bool_]],
+    shape: tuple[int, int],
+    rc: FloatArray,
+    radius: float,
+) -> tuple[int, int] | None:
+    """The allowed cell whose centre is nearest to grid point ``rc`` within ``radius`` cells.
+
+    Args:
+        allowed: ``allowed(rows, cols)`` -> bool window of the cells that may be chosen (only the
+            window around ``rc`` is asked for, so a full-map mask is never built).
+        shape: the grid's ``(H, W)``.
+        rc: continuous grid coordinates ``(row, col)``.
+        radius: search radius, cells.
+
+    Returns:
+        ``(row, col)``, or None when no allowed cell is within the radius.
+    """
     if radius <= 0.0:
         return None
-    h, w = costmap.shape
+    h, w = shape
     reach = math.ceil(radius) + 1
     r0, r1 = max(int(rc[0]) - reach, 0), min(int(rc[0]) + reach + 1, h)
     c0, c1 = max(int(rc[1]) - reach, 0), min(int(rc[1]) + reach + 1, w)
+    if r0 >= r1 or c0 >= c1:
+        return None
     rows, cols = np.mgrid[r0:r1, c0:c1]
     dist = np.hypot(rows + 0.5 - rc[0], cols + 0.5 - rc[1])
-    window = ~costmap.blocked[r0:r1, c0:c1]
-    if not attempt_unknown:
-        window &= ~costmap.unknown[r0:r1, c0:c1]
-    ok = window & (dist <= radius)
+    ok = allowed(slice(r0, r1), slice(c0, c1)) & (dist <= radius)
     if not ok.any():
         return None
     flat = int(np.argmin(np.where(ok, dist, np.inf)))

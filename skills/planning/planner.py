@@ -13,7 +13,7 @@ import numpy.typing as npt
 
 from memory.occupancy import GridUpdate, OccupancyGrid
 from skills.planning.costmap import CellBox, Costmap
-from skills.planning.endpoints import Endpoints, resolve_endpoints
+from skills.planning.endpoints import Endpoints, nearest_cell, resolve_endpoints
 from skills.planning.graph_search import GOAL, START, astar
 from skills.planning.grid_astar import plan_on_grid, world_path
 from skills.planning.params import PlannerParams
@@ -350,19 +350,9 @@ class VisibilityGraphPlanner:
             return ep
         rc = self.costmap.to_grid(np.asarray(goal_xy, dtype=np.float64).reshape(2))
         radius = self.params.goal_snap_radius_m / self.costmap.resolution
-        h, w = labels.shape
-        reach = math.ceil(radius) + 1
-        r0, r1 = max(int(rc[0]) - reach, 0), min(int(rc[0]) + reach + 1, h)
-        c0, c1 = max(int(rc[1]) - reach, 0), min(int(rc[1]) + reach + 1, w)
-        if r0 >= r1 or c0 >= c1:
+        cell = nearest_cell(lambda rows, cols: labels[rows, cols] == want, labels.shape, rc, radius)
+        if cell is None:
             return ep
-        rows, cols = np.mgrid[r0:r1, c0:c1]
-        dist = np.hypot(rows + 0.5 - rc[0], cols + 0.5 - rc[1])
-        ok = (labels[r0:r1, c0:c1] == want) & (dist <= radius)
-        if not ok.any():
-            return ep
-        flat = int(np.argmin(np.where(ok, dist, np.inf)))
-        cell = (int(rows.flat[flat]), int(cols.flat[flat]))
         return dataclasses.replace(ep, goal=np.array([cell[0] + 0.5, cell[1] + 0.5]), goal_cell=cell)
 
     def _components(self, attempt: bool) -> npt.NDArray[np.int32]:

@@ -84,13 +84,9 @@ class ReportTarget(MissionBehaviour):
 
     def _in_sight(self, x: float, y: float) -> bool:
         grid, pose = self.ctx.grid, self.ctx.pose
-        res = grid.resolution
-        robot_rc = ((pose.y - grid.origin[1]) / res, (pose.x - grid.origin[0]) / res)
-        object_rc = ((y - grid.origin[1]) / res, (x - grid.origin[0]) / res)
-        h, w = grid.state.shape
-        if not all(0 <= rc[0] < h and 0 <= rc[1] < w for rc in (robot_rc, object_rc)):
+        cells = grid.world_to_cell([(pose.x, pose.y), (x, y)])
+        if not bool(grid.in_bounds(cells).all()):
             return False
-        robot_cell = (int(robot_rc[0]), int(robot_rc[1]))
-        object_cell = (int(object_rc[0]), int(object_rc[1]))
+        res = grid.resolution
         margin = math.ceil(self.sight.sight_margin_m / res - 1e-9)
-        return line_of_sight(grid.state, robot_cell, object_cell, self.sight.object_radius_m / res, margin)
+        return line_of_sight(grid.state, cells[0], cells[1], self.sight.object_radius_m / res, margin)
