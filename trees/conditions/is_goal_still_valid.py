@@ -21,6 +21,14 @@ class IsGoalStillValid(MissionBehaviour):
     always. FAILURE once it is gone (the area was seen, the instance was retired), so the robot
     re-selects instead of driving on to a place that no longer offers anything.
 
+    A frontier goal that vanishes counts one goal failure at its position
+    (:meth:`MissionContext.report_goal_failure`). A frontier that was really resolved never comes
+    back, so the count is harmless; one that *flickers* (cells at an object's edge turned free by
+    grazing beams from afar and occupied again from close by, next to the object's never-seen
+    interior) reappears at the same place once the robot leaves, and without the count the robot
+    drives back and forth between two such places until the deadline. At the context's failure
+    limit the place is blacklisted like any other failed goal.
+
     Args:
         ctx: the mission context.
         radius_m: how far the point may have moved from the goal and still count, metres.
@@ -40,6 +48,8 @@ class IsGoalStillValid(MissionBehaviour):
             targets = self.read(self.ctx.keys.frontier_targets)
             valid = targets is not None and _near(targets.points_xy, goal.xy, self.radius_m)
             self.feedback_message = "frontier still there" if valid else "goal area explored"
+            if not valid:
+                self.ctx.report_goal_failure(goal.xy, "frontier vanished before arrival, then came back")
         elif goal.kind == GoalSource.INSTANCE and self.ctx.semantic is not None:
             valid = _near(self.ctx.semantic.instances.arrays().xy, goal.xy, self.radius_m)
             self.feedback_message = "instance still active" if valid else "instance retired"

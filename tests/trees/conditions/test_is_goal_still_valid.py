@@ -33,3 +33,32 @@ def test_table_of_cases(make_ctx) -> None:
         bb.set(ctx.keys.frontier_targets, _targets(points))
         leaf.tick_once()
         assert leaf.status == expected, (goal, points)
+
+
+def test_a_frontier_that_vanishes_twice_at_the_same_place_is_blacklisted(make_ctx) -> None:
+    ctx = make_ctx()
+    bb = py_trees.blackboard.Blackboard
+    leaf = IsGoalStillValid(ctx, radius_m=1.0)
+    flicker = Goal((3.0, 3.0), GoalSource.FRONTIER)
+    bb.set(ctx.keys.goal, flicker)
+    for round_trip in range(2):
+        bb.set(ctx.keys.frontier_targets, _targets([(3.2, 3.0)]))  # seen from afar: a frontier
+        leaf.tick_once()
+        assert leaf.status == Status.SUCCESS
+        assert not ctx.blacklist.blocked([(3.0, 3.0)]).any()
+        bb.set(ctx.keys.frontier_targets, _targets([(9.0, 9.0)]))  # close by: gone
+        leaf.tick_once()
+        assert leaf.status == Status.FAILURE
+    assert ctx.blacklist.blocked([(3.0, 3.0)]).all()
+    assert not ctx.blacklist.blocked([(9.0, 9.0)]).any()
+
+
+def test_a_resolved_frontier_is_not_blacklisted_by_one_vanishing(make_ctx) -> None:
+    ctx = make_ctx()
+    bb = py_trees.blackboard.Blackboard
+    leaf = IsGoalStillValid(ctx, radius_m=1.0)
+    bb.set(ctx.keys.goal, Goal((3.0, 3.0), GoalSource.FRONTIER))
+    bb.set(ctx.keys.frontier_targets, _targets([]))
+    leaf.tick_once()
+    assert leaf.status == Status.FAILURE
+    assert not ctx.blacklist.blocked([(3.0, 3.0)]).any()
