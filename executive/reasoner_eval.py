@@ -1,7 +1,7 @@
 """Target-set accuracy of a reasoner's first plan on the seen and unseen instruction sets.
 
-``python -m executive.reasoner_eval [--json FILE] [--set seen|unseen|all]`` prints both
-accuracies, the per-kind breakdown, every failure and the decomposition latency.
+``python -m executive.reasoner_eval [--json FILE] [--set seen|unseen|blind|dev2|all]`` prints
+each set's accuracy, the per-kind breakdown, every failure and the decomposition latency.
 
 Definitions (also in docs/reasoner.md):
 
@@ -46,10 +46,16 @@ SETS = {
     "seen": EVAL_DIR / "seen.yaml",
     "unseen": EVAL_DIR / "unseen.yaml",
     "blind": EVAL_DIR / "unseen_blind.yaml",
+    "dev2": EVAL_DIR / "unseen_dev2.yaml",
 }
 """The instruction sets: ``seen`` (the knowledge base's own kinds), ``unseen`` (concepts outside
 it, written before tuning but read since: a development set now), ``blind`` (written on
-2026-12-14 by someone who had not read the reasoner or its results; never used for tuning)."""
+2026-12-14 by someone who had not read the reasoner or its results; never used for tuning),
+``dev2`` (a second development set of everyday concepts outside the knowledge base, written before
+it was first measured; read and used for tuning like ``unseen``)."""
+HELD_OUT = frozenset({"blind"})
+"""Sets whose failures are not printed (only their totals), so reading them cannot tune the reasoner;
+``--show-held-out-failures`` prints them anyway."""
 KINDS = ("implicit", "hierarchical", "social", "multi_target", "description", "count")
 
 
@@ -255,8 +261,8 @@ def evaluate(reasoner: Reasoner, cases: list[EvalCase], name: str, vocabulary: V
     return report
 
 
-def format_report(report: SetReport) -> str:
-    """A human-readable summary: accuracy, F1, per-kind table, latency and the failures."""
+def format_report(report: SetReport, show_failures: bool = True) -> str:
+    """A human-readable summary: accuracy, F1, per-kind table, latency and (if asked) the failures."""
     f1 = report.f1()
     latency = report.latency_ms()
     room = report.room_hint_accuracy()
@@ -271,7 +277,9 @@ def format_report(report: SetReport) -> str:
     for kind, row in report.per_kind().items():
         lines.append(f"  {kind:<13} n={int(row['n']):>3}  accuracy {row['accuracy']:.3f}")
     failures = [result for result in report.results if not result.correct]
-    if failures:
+    if failures and not show_failures:
+        lines.append(f"  failures: {len(failures)} (held-out set: not printed)")
+    elif failures:
         lines.append("  failures:")
         for result in failures:
             lines.append(f"    - {result.instruction}")
@@ -301,11 +309,20 @@ def main(argv: list[str] | None = None) -> int:
     )
     parser.add_argument("--set", choices=[*SETS, "all"], default="all", help="which instruction set(s)")
     parser.add_argument("--json", type=Path, help="also write the full results to this file")
+    parser.add_argument(
+        "--show-held-out-failures",
+        action="store_true",
+        help=f"also print the failures of the held-out set(s) {sorted(HELD_OUT)} (spoils them for tuning)",
+    )
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.WARNING)
     names = list(SETS) if args.set == "all" else [args.set]
     reports = run(names)
-    sys.stdout.write("\n\n".join(format_report(report) for report in reports.values()) + "\n")
+    text = [
+        format_report(report, show_failures=args.show_held_out_failures or name not in HELD_OUT)
+        for name, report in reports.items()
+    ]
+    sys.stdout.write("\n\n".join(text) + "\n")
     if args.json:
         args.json.parent.mkdir(parents=True, exist_ok=True)
         args.json.write_text(

@@ -418,13 +418,22 @@ class EmbeddedReasoner:
             single = bool(indefinite) and all(item.single and not item.wear for item in indefinite)
             wear = any(item.wear for item in indefinite)
             purpose_scores = self._name_scores(purpose_vectors) if len(purpose_vectors) else name_scores
-            if active:
+            if active and not parsed.items and purpose and not any(match.cue for match in active):
+                # "I need to drill a hole for a shelf": a bare purpose and a context that is only
+                # similar (repairs) is one "something to X" request; the context's object wins unless
+                # an outside one fits the purpose clearly better (a power drill drills holes).
+                request = ItemRequest(
+                    purpose, None, "", indefinite=True, single=True, purpose=purpose, description=purpose
+                )
+                self._ground_single(request, _mean_row(np.vstack([gist, purpose_vectors[0]]))[0], active,
+                                    parsed, grounding)  # fmt: skip
+            elif active:
                 self._ground_context(active, wear, single, purpose_scores, parsed, grounding)
             else:
-                if len(purpose_vectors):
-                    # A stated purpose ("I'd like to blend some fruit") is matched against uses too.
-                    query = _mean_row(np.vstack([gist, purpose_vectors[0]]))[0]
-                    name_scores = np.maximum(name_scores - self.params.name_discount, self._use_scores(query))
+                # What the objects are for decides: a stated purpose ("I'd like to blend some fruit")
+                # with the gist, else the gist alone ("my shirt is badly wrinkled" -> press wrinkles).
+                query = _mean_row(np.vstack([gist, purpose_vectors[0]]))[0] if len(purpose_vectors) else gist
+                name_scores = np.maximum(name_scores - self.params.name_discount, self._use_scores(query))
                 self._ground_unknown_concept(parsed, name_scores, single, grounding)
         return grounding
 

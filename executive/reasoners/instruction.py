@@ -64,6 +64,28 @@ _TRIGGERS: tuple[tuple[tuple[str, ...], int], ...] = tuple(
         ("are there", 0),
         ("can't find", 0),
         ("cannot find", 0),
+        # A gerund after "mind", "try", "help": "would you mind fetching the stapler".
+        ("finding", 0),
+        ("fetching", 0),
+        ("bringing", 0),
+        ("grabbing", 0),
+        ("locating", 0),
+        ("retrieving", 0),
+        # Questions about an object: "have you seen my keys?", "do we have any aspirin?".
+        ("have you seen", 0),
+        ("has anyone seen", 0),
+        ("has anybody seen", 0),
+        ("did you see", 0),
+        ("do we have", 1),
+        ("do you have", 1),
+        ("have we got", 1),
+        ("do we still have", 1),
+        ("could use", 1),
+        ("i'd like", 1),
+        ("would like", 1),
+        ("i'd love", 1),
+        ("would love", 1),
+        ("missing", 1),
         ("need", 1),
         ("needs", 1),
         ("want", 1),
@@ -79,17 +101,56 @@ _TRIGGERS: tuple[tuple[tuple[str, ...], int], ...] = tuple(
         ("gather", 2),
         ("prepare", 2),
         ("pack", 2),
+        ("pick", 2),
+        ("count", 2),
+        ("set out", 2),
+        ("lay out", 2),
+        ("set up", 2),
     )
 )
+# "Where did I put my keys?": "where", an auxiliary, a subject and one of these verbs open a request.
+_WHERE_AUXILIARIES = frozenset(
+    {"did", "do", "does", "have", "has", "had", "could", "can", "would", "should", "might", "may"}
+)
+_WHERE_SUBJECTS = frozenset(
+    {"i", "you", "we", "he", "she", "they", "someone", "somebody", "anyone", "anybody", "last", "just",
+     "ever", "usually", "always", "normally"}
+)  # fmt: skip
+_WHERE_VERBS = frozenset(
+    {"put", "leave", "left", "keep", "kept", "store", "stored", "hide", "hid", "hidden", "place", "placed",
+     "stash", "stashed", "see", "seen", "saw", "drop", "dropped", "set"}
+)  # fmt: skip
+# Subject pronouns: a one-word name right after one is a verb ("I saw", "we iron"), and "can" before
+# one is the modal ("can you help?"), not a tin can.
+_SUBJECT_PRONOUNS = frozenset({"i", "we", "he", "she", "they"})
+_MODAL_NAMES = frozenset({"can"})
+_MODAL_FOLLOWERS = _SUBJECT_PRONOUNS | frozenset(
+    {"you", "it", "someone", "somebody", "anyone", "anybody", "not", "also", "only", "still", "now"}
+)
+# A state that says the object itself is wanted: it is lost ("my keys are missing") or used up
+# ("we're out of toilet paper", "no more milk").
+_LOST_STATES = frozenset({"missing", "gone", "lost", "nowhere", "disappeared", "vanished", "misplaced"})
+_COPULAS = frozenset(
+    {"is", "are", "was", "were", "be", "been", "has", "have", "had", "seems", "seem", "must", "all", "just",
+     "completely", "totally", "still", "somehow", "gone"}
+)  # fmt: skip
+_DEPLETED_BEFORE_OUT = frozenset(
+    {"is", "are", "we're", "i'm", "they're", "run", "ran", "running", "all", "completely", "totally",
+     "almost", "nearly", "clean", "fresh", "we've", "i've"}
+)  # fmt: skip
+_PLACE_PREPOSITIONS = frozenset({"to", "of", "from", "into", "onto", "through", "toward", "towards"})
 # Verbs whose object is a place, with the sought items after "for": "check the garage for tools".
 _SEARCH_VERBS = frozenset({"check", "search", "look", "inspect", "explore", "scan", "comb", "hunt", "try"})
-_IMPERATIVE_START = frozenset({"", ",", "and", "then", "please", "to", "also", "you", "can", "could", "will"})
+_IMPERATIVE_START = frozenset(
+    {"", ",", "and", "then", "please", "to", "also", "you", "can", "could", "will", "so", "now", "first",
+     "just", "quickly", "kindly"}
+)  # fmt: skip
 
 DETERMINERS = frozenset(
     {
         "a", "an", "the", "some", "any", "my", "his", "her", "their", "our", "your", "its", "this",
         "that", "these", "those", "me", "him", "us", "them", "you", "please", "also", "just",
-        "another", "each", "every", "all", "of", "for", "pair", "couple", "quickly", "again",
+        "another", "each", "every", "all", "of", "for", "pair", "pairs", "couple", "quickly", "again",
     }
 )  # fmt: skip
 _PRONOUNS = frozenset({"it", "them", "her", "him", "me", "us", "one", "ones", "there", "here"})
@@ -110,6 +171,8 @@ VAGUE = frozenset(
         "appropriate", "suitable", "proper", "right", "correct", "good", "nice", "necessary", "needed",
         "relevant", "matching", "fitting", "adequate", "decent", "sensible", "useful", "required",
         "best", "favourite", "favorite", "usual", "own", "perfect", "ideal", "certain",
+        # Quantity and choice words: "an *extra* chair", "*either* a pen or a pencil", "some *more* napkins".
+        "either", "neither", "extra", "additional", "more", "no", "other", "else",
     }
 )  # fmt: skip
 # An indefinite person ends a noun phrase too: "the water bottle somebody left on the stairs".
@@ -119,7 +182,8 @@ _CUT = frozenset(
     {
         "for", "to", "in", "on", "at", "near", "from", "by", "with", "that", "which", "who", "so",
         "because", "since", "if", "when", "before", "after", "while", "under", "inside", "behind",
-        "beside", "next", "outside", "into", "onto", "around", "somewhere", "where", "over", "there",
+        "beside", "next", "outside", "into", "onto", "around", "somewhere", "anywhere", "everywhere",
+        "nowhere", "where", "over", "there",
         "here", "please", "today", "tonight", "now", "first", "too", "wearing", "is", "are", "was",
         "were", "and", "or", "then", "as", "than", "like", "up", "down", "off", "out", "this",
         "tomorrow", "soon", "asap", "immediately", "yesterday", "earlier", "later", "recently",
@@ -310,7 +374,7 @@ class InstructionParser:
         Raises:
             ValueError: the instruction has no words.
         """
-        clauses, elaborations = _clauses(instruction)
+        clauses, elaborations, questions = _clauses(instruction)
         if not clauses or not any(_WORD.search(clause) for clause in clauses):
             raise ValueError("empty instruction")
         all_tokens: list[str] = []
@@ -327,7 +391,7 @@ class InstructionParser:
             if purpose:
                 purposes.append(purpose)
             offset = len(all_tokens)
-            mentions = self.vocabulary.mentions(tokens)
+            mentions = _without_verb_homonyms(tokens, self.vocabulary.mentions(tokens))
             clause_room = self._room_hint(tokens, mentions)
             room_hint = room_hint or clause_room
             found = self._clause_items(tokens, raw, mentions)
@@ -353,6 +417,14 @@ class InstructionParser:
             earlier.append(_Clause(tokens, raw, mentions, offset))
             all_tokens.extend(tokens)
             all_mentions.extend(Mention(m.start + offset, m.end + offset, m.canonical) for m in mentions)
+        if not items:
+            # No request verb at all: a question about an object ("Is the stapler in the office?")
+            # or a state that makes the object itself the need ("my keys are missing", "we're out of
+            # toilet paper") asks for it.
+            for number, clause_parts in enumerate(earlier):
+                for item, span in self._asked_about(clause_parts, question=number in questions):
+                    items.append(item)
+                    requested_spans.append(span)
         incidental = tuple(
             dict.fromkeys(
                 mention.canonical
@@ -439,6 +511,19 @@ class InstructionParser:
             return name
         return None
 
+    def _place_start(self, tokens: list[str], start: int, stop: int) -> int:
+        """Where a room phrase ("in the guest room", "from the garage") begins in ``[start, stop)``,
+        else ``stop``."""
+        for index in range(start + 1, stop):
+            if tokens[index] not in {"in", "at", "from", "into", "inside"}:
+                continue
+            position = index + 1
+            while position < stop and tokens[position] in DETERMINERS:
+                position += 1
+            if position < stop and self._room_at(tokens, position) is not None:
+                return index
+        return stop
+
     # --- requests ------------------------------------------------------------------------------
 
     def _trigger_at(self, tokens: list[str], index: int) -> int:
@@ -454,6 +539,9 @@ class InstructionParser:
             if strictness == 2 and previous not in _IMPERATIVE_START:
                 continue
             return len(phrase)
+        where = _where_request(tokens, index)
+        if where:
+            return where
         if tokens[index] == "for" and any(token in _SEARCH_VERBS for token in tokens[:index]):
             return 1
         return 0
@@ -472,6 +560,8 @@ class InstructionParser:
             start = index + length
             chunks = self._split(tokens, start, protected)
             for number, (chunk_start, chunk_end) in enumerate(chunks):
+                if tokens[chunk_start] in _SEARCH_VERBS:
+                    continue  # "... and check the shed for shears": the shed is where to look
                 following = chunks[number + 1][0] if number + 1 < len(chunks) else None
                 listed = following is not None and _starts_next_item(tokens, following)
                 # An indefinite item's purpose runs on ("something to measure the pipe and the
@@ -485,6 +575,51 @@ class InstructionParser:
             index = chunks[-1][1] if chunks else start
             index = max(index, start)
         return found
+
+    def _asked_about(self, clause: _Clause, *, question: bool) -> list[tuple[ItemRequest, tuple[int, int]]]:
+        """The objects a clause without a request verb asks for (spans in whole-instruction tokens).
+
+        In a question, every noun phrase naming a vocabulary object that is no person and no place
+        ("Is *the stapler* in the kitchen?"); in a statement, a phrase whose object is lost ("*my keys*
+        are missing") or used up ("we're out of *toilet paper*", "no more *milk*").
+        """
+        tokens = clause.tokens
+        found: list[tuple[ItemRequest, tuple[int, int]]] = []
+        for start, (item, span) in self._noun_phrases(clause):
+            if item.name is None or item.name in self._people:
+                continue
+            previous = tokens[start - 1] if start > 0 else ""
+            at_place = previous in _PLACE_PREPOSITIONS and not _depleted_before(tokens, start)
+            if previous in _LOCATIVE or at_place:
+                continue  # "in the kitchen", "next to the door": where it is, not what is wanted
+            if question or _lost_after(tokens, span[1]) or _depleted_before(tokens, start):
+                found.append((item, (span[0] + clause.offset, span[1] + clause.offset)))
+        return found
+
+    def _noun_phrases(self, clause: _Clause) -> list[tuple[int, tuple[ItemRequest, tuple[int, int]]]]:
+        """The clause's noun phrases, each opened by an article, a possessive or a count, or by a
+        vocabulary name right after "of"/"more" ("out of toilet paper"): the start token of each and
+        the item it makes."""
+        tokens = clause.tokens
+        starts = [
+            index
+            for index, token in enumerate(tokens)
+            if (
+                (token in _ARTICLES or (parse_count(token) is not None and token != "one"))
+                and (index == 0 or tokens[index - 1] not in DETERMINERS)
+            )
+            or (
+                index > 0
+                and tokens[index - 1] in {"of", "more"}
+                and any(m.start == index for m in clause.mentions)
+            )
+        ]
+        phrases = []
+        for start, end in zip(starts, [*starts[1:], len(tokens)], strict=False):
+            found = self._item(tokens, clause.raw, start, end, clause.mentions, run_on=False)
+            if found is not None and not found[0].indefinite:
+                phrases.append((start, found))
+        return phrases
 
     def _pronoun_request(self, tokens: list[str], mentions: list[Mention]) -> int | None:
         """Where a request for a pronoun starts ("please *find* it", "find them for me"), or None."""
@@ -572,12 +707,15 @@ class InstructionParser:
         run_on: bool = True,
     ) -> tuple[ItemRequest, tuple[int, int]] | None:
         count = 1
+        half = False
         index = start
         while index < end:
             token = tokens[index]
             number = parse_count(token)
             if number is not None and not (token == "one" and index + 1 < end and tokens[index + 1] == "of"):
-                count = number
+                count = max(1, number // 2) if half else number
+            elif token == "half":
+                half = True  # "half a dozen eggs"
             elif token in DETERMINERS or token.endswith("'s") or self._is_name(raw[index], index):
                 pass  # articles, possessives ("Rob's"), names ("find Rob a coat")
             else:
@@ -586,10 +724,13 @@ class InstructionParser:
         text = " ".join(tokens[start:end])
         if index >= end:
             return None
+        if tokens[index] in _MODAL_NAMES and index + 1 < end and tokens[index + 1] in _MODAL_FOLLOWERS:
+            return None  # "..., can you help?": a clause, not a noun phrase
         in_name = any(m.start == index and m.end > index + 1 for m in mentions)
         state = next((i for i in range(index, end) if tokens[i] in _STATES), None)
         if (tokens[index] in INDEFINITE and not in_name) or state is not None:
-            stop = len(tokens) if run_on else end
+            # The purpose ends where a room is named: "something to clean the air *in the guest room*".
+            stop = self._place_start(tokens, index, len(tokens) if run_on else end)
             rest = (
                 tokens[index + 1 : stop]
                 if state is None
@@ -612,6 +753,8 @@ class InstructionParser:
         while head_end < end and (tokens[head_end] not in _CUT or _inside(head_end, mentions)):
             if head_end > index and tokens[head_end] in _SOMEONE:
                 break  # "the umbrella somebody left": a person ends the name, even a vocabulary one
+            if _describes(tokens, head_end) and any(m.end == head_end for m in mentions):
+                break  # "the keys hanging by the door": a participle after a name describes it
             head_end += 1
         words = tokens[index:head_end]
         if not words or all(word in _PRONOUNS for word in words):
@@ -653,10 +796,68 @@ class InstructionParser:
         )
 
 
+def _where_request(tokens: list[str], index: int) -> int:
+    """Length of a "where did I put" request at ``index`` ("where", an auxiliary, subject words and
+    a placing verb), 0 when there is none."""
+    if tokens[index] != "where" or index + 2 >= len(tokens) or tokens[index + 1] not in _WHERE_AUXILIARIES:
+        return 0
+    position = index + 2
+    while position < len(tokens) and position - index <= 5 and tokens[position] in _WHERE_SUBJECTS:
+        position += 1
+    if position > index + 2 and position < len(tokens) and tokens[position] in _WHERE_VERBS:
+        return position - index + 1
+    return 0
+
+
+def _without_verb_homonyms(tokens: list[str], mentions: list[Mention]) -> list[Mention]:
+    """``mentions`` without one-word names used as verbs: after a subject pronoun ("I *saw* it") or the
+    modal "can" before its subject ("*can* you help?")."""
+    kept = []
+    for mention in mentions:
+        if mention.end - mention.start == 1:
+            before = tokens[mention.start - 1] if mention.start > 0 else ""
+            after = tokens[mention.end] if mention.end < len(tokens) else ""
+            if before in _SUBJECT_PRONOUNS:
+                continue
+            if tokens[mention.start] in _MODAL_NAMES and (after in _MODAL_FOLLOWERS or before in {"", ","}):
+                continue
+        kept.append(mention)
+    return kept
+
+
+def _lost_after(tokens: list[str], end: int) -> bool:
+    """True when the words after a noun phrase say it is lost: "my keys *are missing*", "*have gone*"."""
+    position = end
+    while position < len(tokens) and tokens[position] in _COPULAS:
+        position += 1
+    return position > end and position < len(tokens) and tokens[position] in _LOST_STATES
+
+
+def _depleted_before(tokens: list[str], start: int) -> bool:
+    """True when a noun phrase is what has run out: "we're out of *milk*", "no more *coffee*"."""
+    before = tokens[max(0, start - 3) : start]
+    if before[-1:] == ["more"] and before[-2:-1] == ["no"]:
+        return True
+    return len(before) >= 3 and before[-2:] == ["out", "of"] and before[-3] in _DEPLETED_BEFORE_OUT
+
+
 def _trails_unknown_noun(words: list[str]) -> bool:
     """True when content words follow the last vocabulary name of a noun phrase: they are its head
-    ("hearing protectors" after "orange"), so the name is only a modifier."""
-    return any(word.isalpha() and word not in DETERMINERS and word not in VAGUE for word in words)
+    ("hearing protectors" after "orange"), so the name is only a modifier. A participle right after
+    the name starts a description instead ("the keys *hanging* by the door")."""
+    content = [word for word in words if word.isalpha() and word not in DETERMINERS and word not in VAGUE]
+    return bool(content) and not _describes(words, 0)
+
+
+def _describes(tokens: list[str], index: int) -> bool:
+    """True when ``tokens[index]`` is a participle that opens a description of the noun before it:
+    an -ing/-ed word followed by a preposition, an article or nothing ("the keys *hanging* by the
+    door", "the coat *folded* on the chair"), unlike "hearing" in "hearing protectors"."""
+    word = tokens[index] if index < len(tokens) else ""
+    if len(word) <= 4 or not word.endswith(("ing", "ed")):
+        return False
+    following = tokens[index + 1] if index + 1 < len(tokens) else ""
+    return following == "" or following in _CUT or following in DETERMINERS
 
 
 _VERB_CONTEXT = frozenset({"", ",", "to", "i", "we", "you", "they", "please", "let's", "can", "will", "and"})
@@ -667,21 +868,25 @@ def _used_as_verb(tokens: list[str], index: int) -> bool:
     return (tokens[index - 1] if index > 0 else "") in _VERB_CONTEXT
 
 
-def _clauses(instruction: str) -> tuple[list[str], set[int]]:
-    """The instruction's clauses, and the indices of those that follow a colon (an elaboration)."""
+def _clauses(instruction: str) -> tuple[list[str], set[int], set[int]]:
+    """The instruction's clauses, the indices of those that follow a colon (an elaboration) and the
+    indices of those that end with a question mark."""
     parts = _CLAUSE_BREAK.split(instruction)
     clauses: list[str] = []
     elaborations: set[int] = set()
+    questions: set[int] = set()
     after_colon = False
     for position, part in enumerate(parts):
         if position % 2:  # the captured break
             after_colon = ":" in part
+            if "?" in part and clauses and parts[position - 1].strip():
+                questions.add(len(clauses) - 1)
             continue
         if part.strip():
             if after_colon:
                 elaborations.add(len(clauses))
             clauses.append(part.strip())
-    return clauses, elaborations
+    return clauses, elaborations, questions
 
 
 def _is_state_request(found: list[tuple[ItemRequest, tuple[int, int]]]) -> bool:

@@ -30,6 +30,12 @@ KNOWLEDGE_PATH = DATA_DIR / "knowledge.yaml"
 _MAX_NAME_WORDS = 5
 # Name words derived from a verb: the object is named for the action (blender, sewing kit).
 _DERIVED = ("er", "ers", "ing", "or", "ors")
+# Vocabulary sections of instruments whose one-word name is also the verb of their use: "to *drill*
+# a hole" (drill), "to *iron* a shirt", "to *rake* the leaves", "to *whisk* the eggs". Elsewhere a
+# verb that spells a name mostly means something else ("to *sign* the card", "to *book* a table").
+INSTRUMENT_SECTIONS = frozenset(
+    {"tools and hardware", "kitchen", "cleaning and laundry", "garden and outdoor"}
+)
 
 
 class KnowledgeError(ValueError):
@@ -284,8 +290,10 @@ class LexicalIndex:
     document frequency, so a stem that few objects share says more than a common one.
 
     A purpose *verb* is matched apart: it names an object in full only through a derived word of
-    the name ("blend" -> blend*er*, "sew" -> sew*ing* kit, "open" -> bottle open*er*); the same word
-    used as a noun ("stand" in "tv stand", "fly" in "fly swatter") counts like a use word.
+    the name ("blend" -> blend*er*, "sew" -> sew*ing* kit, "open" -> bottle open*er*) or through the
+    head of an instrument's name when that head alone names it too (``INSTRUMENT_SECTIONS``: "drill"
+    -> power drill, "iron" -> iron; not "lock" -> padlock); the same word used as a noun ("stand" in
+    "tv stand", "fly" in "fly swatter") counts like a use word.
 
     Args:
         knowledge: the knowledge base whose vocabulary and uses are indexed.
@@ -302,7 +310,14 @@ class LexicalIndex:
         for name in vocabulary.names:
             words = tokenize(" ".join(vocabulary.surfaces(name)))
             self._name_stems.append(frozenset(content_stems(words)))
-            self._derived_stems.append(frozenset(stem(word) for word in words if word.endswith(_DERIVED)))
+            derived = {stem(word) for word in words if word.endswith(_DERIVED)}
+            if vocabulary.sections.get(name, "") in INSTRUMENT_SECTIONS:
+                # The head of the canonical name, when an alias or the name says it alone ("drill" of
+                # power drill); not another alias ("lock" of padlock: the key locks a door).
+                head = name.split()[-1]
+                if head in vocabulary.surfaces(name) or name == head:
+                    derived.add(stem(head))
+            self._derived_stems.append(frozenset(derived))
             self._use_stems.append(frozenset(content_stems(tokenize(knowledge.uses.get(name, "")))))
         postings: dict[str, list[int]] = {}
         for index, (named, used) in enumerate(zip(self._name_stems, self._use_stems, strict=True)):

@@ -45,6 +45,7 @@ NUMBER_WORDS = {
     "ten": 10,
     "eleven": 11,
     "twelve": 12,
+    "dozen": 12,
     "couple": 2,
     "both": 2,
     "few": 3,

@@ -43,6 +43,20 @@ def test_the_sets_are_big_enough_and_well_formed() -> None:
     assert not {case.instruction for case in seen} & {case.instruction for case in unseen}
 
 
+def test_the_second_development_set_loads_and_names_vocabulary_objects() -> None:
+    cases = load_cases(SETS["dev2"])
+    assert len(cases) >= 30
+    assert {case.kind for case in cases} == set(reasoner_eval.KINDS)
+    vocabulary = default_knowledge().vocabulary
+    rooms = {room.name for room in default_knowledge().rooms}
+    for case in cases:
+        for target in case.targets:
+            assert vocabulary.lookup(target.name) == target.name, f"{case.instruction}: {target.name}"
+            assert target.count >= 1
+        assert case.room_hint is None or case.room_hint in rooms
+    assert len({case.instruction for case in cases}) == len(cases)
+
+
 def test_a_malformed_set_names_the_entry(tmp_path: Path) -> None:
     path = tmp_path / "bad.yaml"
     path.write_text("instructions:\n  - {instruction: find it, kind: magic, targets: [x]}\n")
@@ -105,6 +119,8 @@ def test_report_metrics_by_hand() -> None:
     assert report.per_kind() == {"implicit": {"n": 1, "accuracy": 1.0}, "count": {"n": 1, "accuracy": 0.0}}
     assert report.latency_ms()["median"] == 20.0
     assert "extra ['cup']" in format_report(report)
+    hidden = format_report(report, show_failures=False)
+    assert "extra ['cup']" not in hidden and "failures: 1 (held-out set: not printed)" in hidden
 
 
 @pytest.fixture(scope="module")

@@ -375,3 +375,31 @@ def test_a_caption_of_an_object_outside_the_vocabulary_is_not_the_target(reasone
     target = Target(name=name, prompts=[name])
     candidate = Candidate(node_id="obj_1", label=name, caption=caption, confidence=0.7)
     assert reasoner.verify(target, [candidate]).node_id is None
+
+
+def test_a_bare_purpose_with_a_merely_similar_context_takes_what_serves_it(
+    reasoner: EmbeddedReasoner,
+) -> None:
+    # "Repairs" is only similar (no cue word): its hammer loses to the object the verb names.
+    plan = reasoner.decompose("I need to drill a hole in the wall for a new shelf.", EMPTY)
+    assert _names(plan) == {"power drill"}
+
+
+def test_a_situation_without_a_purpose_is_matched_against_uses(reasoner: EmbeddedReasoner) -> None:
+    # No request, no purpose, no context: what the objects are for ("press wrinkles out of clothes")
+    # decides, not how their names sound.
+    plan = reasoner.decompose("My shirt is badly wrinkled and I have a meeting in an hour.", EMPTY)
+    assert _names(plan) == {"iron"}
+
+
+@pytest.mark.parametrize(
+    "instruction",
+    ["Where did I leave the stapler?", "Is the stapler in the kitchen?", "Do we have a stapler?"],
+)
+def test_a_question_about_an_object_targets_that_object(reasoner: EmbeddedReasoner, instruction: str) -> None:
+    # Not a neighbour of the merely mentioned object ("staples"): the question asks for it.
+    assert _names(reasoner.decompose(instruction, EMPTY)) == {"stapler"}
+
+
+def test_a_used_up_object_is_the_target(reasoner: EmbeddedReasoner) -> None:
+    assert _names(reasoner.decompose("We're out of toilet paper in the bathroom.", EMPTY)) == {"toilet paper"}

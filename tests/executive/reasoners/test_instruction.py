@@ -226,3 +226,99 @@ def test_colours_agree_with_their_neighbours_only() -> None:
     assert not colours_agree("black", "white")
     assert not colours_agree("red", "green")
     assert colours_agree("striped", "white")  # a pattern is no hue
+
+
+@pytest.mark.parametrize(
+    ("instruction", "expected"),
+    [
+        ("Where did I put my keys?", [("keys", (), 1)]),
+        ("Where do we keep the spare batteries?", [("batteries", ("spare",), 1)]),
+        ("Have you seen my keys anywhere?", [("keys", (), 1)]),
+        ("Would you mind fetching the stapler from the office?", [("stapler", (), 1)]),
+        ("Do we have a stapler?", [("stapler", (), 1)]),
+        ("I could use a stapler right now.", [("stapler", (), 1)]),
+        ("I'd like the stapler, please.", [("stapler", (), 1)]),
+        ("I'm missing my keys; they might be in the bedroom.", [("keys", (), 1)]),
+        ("Pick the stapler up from the desk.", [("stapler", (), 1)]),
+        ("Our guests will arrive soon, so set out the wine glasses.", [("wine glass", (), 1)]),
+    ],
+)
+def test_questions_and_polite_requests_name_their_object(
+    parser: InstructionParser, instruction: str, expected: list[tuple[str, tuple[str, ...], int]]
+) -> None:
+    parsed = parser.parse(instruction)
+    assert _items(parsed) == expected
+    assert expected[0][0] not in parsed.incidental
+
+
+def test_a_question_without_a_request_verb_asks_for_its_object(parser: InstructionParser) -> None:
+    parsed = parser.parse("Is the stapler in the kitchen? Go check.")
+    assert _items(parsed) == [("stapler", (), 1)]  # the kitchen is where, not what
+    assert parsed.room_hint == "kitchen"
+    # A statement about an object asks for nothing ("the toilet is clogged" is the context's job).
+    assert parser.parse("The toilet is clogged again.").items == ()
+
+
+@pytest.mark.parametrize(
+    ("instruction", "expected"),
+    [
+        ("My keys are missing.", "keys"),
+        ("The umbrella has gone missing.", "umbrella"),
+        ("We're out of toilet paper in the bathroom.", "toilet paper"),
+        ("The printer ran out of paper.", "paper"),
+        ("No more milk in the fridge.", "milk"),
+    ],
+)
+def test_a_lost_or_used_up_object_is_the_need(
+    parser: InstructionParser, instruction: str, expected: str
+) -> None:
+    assert [item.name for item in parser.parse(instruction).items] == [expected]
+
+
+def test_a_leak_out_of_an_object_does_not_request_it(parser: InstructionParser) -> None:
+    assert parser.parse("Water is leaking out of the dishwasher.").items == ()
+
+
+def test_the_modal_can_is_no_tin_can(parser: InstructionParser) -> None:
+    parsed = parser.parse("I can't find my keys, can you help?")
+    assert _items(parsed) == [("keys", (), 1)]
+    assert "can" not in {mention.canonical for mention in parsed.mentions}
+    assert _items(parser.parse("Find the can.")) == [("can", (), 1)]  # a noun after an article
+    assert [m.canonical for m in parser.parse("Can you find the can opener?").mentions] == ["can opener"]
+    assert parser.parse("We can fix it.").mentions == ()
+
+
+def test_a_searched_place_is_no_item(parser: InstructionParser) -> None:
+    parsed = parser.parse("Go to the garden and check the shed for pruning shears.")
+    assert _items(parsed) == [("pruning shears", (), 1)]
+    assert parsed.room_hint == "garden"
+    assert "shed" in parsed.incidental
+
+
+def test_counts_with_dozens_and_pairs(parser: InstructionParser) -> None:
+    assert _items(parser.parse("We need a dozen eggs for the cake.")) == [("eggs", (), 12)]
+    assert _items(parser.parse("Grab half a dozen plates.")) == [("plate", (), 6)]
+    assert _items(parser.parse("I need two pairs of gloves.")) == [("gloves", (), 2)]
+
+
+def test_choice_and_quantity_words_are_no_attributes(parser: InstructionParser) -> None:
+    assert _items(parser.parse("Get me either a pen or a pencil.")) == [("pen", (), 1), ("pencil", (), 1)]
+    assert _items(parser.parse("Bring an extra chair and some more napkins.")) == [
+        ("chair", (), 1),
+        ("napkin", (), 1),
+    ]
+
+
+def test_a_participle_after_a_name_describes_it(parser: InstructionParser) -> None:
+    assert _items(parser.parse("Grab the keys hanging by the door.")) == [("keys", (), 1)]
+    # "-ing" before another noun is part of an unknown head, not a description.
+    (item,) = parser.parse("Find the orange hearing protectors.").items
+    assert (item.name, item.head, item.attributes) == (None, "hearing protectors", ("orange",))
+
+
+def test_a_room_ends_an_indefinite_purpose(parser: InstructionParser) -> None:
+    parsed = parser.parse("Find something to clean the air in the guest room.")
+    (item,) = parsed.items
+    assert item.purpose == "to clean the air"
+    assert item.description == "something to clean the air"
+    assert parsed.room_hint == "bedroom"

@@ -257,3 +257,40 @@ def test_lexical_index_weighs_rare_stems_more() -> None:
     assert index.idf("blend") == pytest.approx(1.0)  # one name has it
     assert 0.0 < index.idf("fly") < 1.0  # two names have it
     assert index.idf("unheard") == 0.0
+
+
+def _instrument_kb() -> KnowledgeBase:
+    vocabulary = Vocabulary.from_lines(
+        [
+            "# --- tools and hardware",
+            "power drill | drill | cordless drill",
+            "drill bits",
+            "padlock | lock",
+            "# --- office and school",
+            "sign",
+            "# --- misc",
+            "keys",
+        ]
+    )
+    uses = {"keys": "lock and unlock doors", "sign": "shows a notice", "drill bits": "fit a drill"}
+    return KnowledgeBase(vocabulary, (), (), uses)
+
+
+def test_lexical_index_names_an_instrument_by_its_one_word_head() -> None:
+    index = LexicalIndex(_instrument_kb(), use_weight=0.6)
+    drill = dict(zip(index.names, index.scores([], verbs=[(stem("drill"), 1.0)]), strict=True))
+    # "to drill": the power drill (its head "drill" names it alone) in full, the bits as a name word.
+    assert drill["power drill"] == pytest.approx(index.idf("drill"))
+    assert drill["drill bits"] == pytest.approx(0.6 * index.idf("drill"))
+    # An alias that is no head ("lock" of padlock) and a name outside the instrument sections ("to
+    # sign the card") are not named by the verb.
+    lock = dict(zip(index.names, index.scores([], verbs=[(stem("lock"), 1.0)]), strict=True))
+    assert lock["padlock"] == pytest.approx(0.6 * index.idf("lock"))
+    sign = dict(zip(index.names, index.scores([], verbs=[(stem("sign"), 1.0)]), strict=True))
+    assert sign["sign"] == pytest.approx(0.6 * index.idf("sign"))
+
+
+def test_food_is_its_own_section_apart_from_kitchen_instruments(kb: KnowledgeBase) -> None:
+    assert kb.vocabulary.sections["bread"] == "food and drink"
+    assert kb.vocabulary.sections["water"] == "food and drink"
+    assert kb.vocabulary.sections["whisk"] == "kitchen"

@@ -104,3 +104,7 @@ def test_content_stems_drop_function_and_request_words() -> None:
 def test_stem_is_deterministic_and_never_longer(word: str) -> None:
     assert stem(word) == stem(word)
     assert len(stem(word)) <= len(word)
+
+
+def test_a_dozen_is_a_count() -> None:
+    assert parse_count("dozen") == 12

@@ -41,7 +41,7 @@ def test_a_frontier_that_vanishes_twice_at_the_same_place_is_blacklisted(make_ct
     leaf = IsGoalStillValid(ctx, radius_m=1.0)
     flicker = Goal((3.0, 3.0), GoalSource.FRONTIER)
     bb.set(ctx.keys.goal, flicker)
-    for round_trip in range(2):
+    for _round_trip in range(2):
         bb.set(ctx.keys.frontier_targets, _targets([(3.2, 3.0)]))  # seen from afar: a frontier
         leaf.tick_once()
         assert leaf.status == Status.SUCCESS
