@@ -332,13 +332,20 @@ class EmbeddedReasoner:
     def _related(self, named: str, wanted: str) -> bool:
         """True when a caption naming ``named`` may show ``wanted``: the same object, a kind of it
         ("wall clock" for "clock"; "rain boots" for "shoes", by the KB's ``is_a``) or the head noun
-        of its name ("jacket" for "rain jacket"). Siblings ("snow boots" for "rain boots") and
-        objects the KB merely lets stand in ("ruler" for "measuring tape") are different objects."""
+        of its name ("jacket" for "rain jacket"), or the head noun of one of its vocabulary aliases
+        ("teddy bear | plush toy" for "toy"). Siblings ("snow boots" for "rain boots") and objects the
+        KB merely lets stand in ("ruler" for "measuring tape") are different objects."""
         if named == wanted or key_of(wanted.split()) in self.knowledge.generics(named):
             return True
         named_words, wanted_words = named.split(), wanted.split()
         for longer, shorter in ((named_words, wanted_words), (wanted_words, named_words)):
             if len(longer) > len(shorter) and key_of(longer[-len(shorter) :]) == key_of(shorter):
+                return True
+        wanted_key = key_of(wanted_words)
+        for alias in self.knowledge.vocabulary.surfaces(named)[1:]:
+            alias_words = alias.split()
+            tail = alias_words[-len(wanted_words) :]
+            if len(alias_words) > len(wanted_words) and key_of(tail) == wanted_key:
                 return True
         return False
 

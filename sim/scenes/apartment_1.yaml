@@ -62,7 +62,7 @@ rooms:
 
 furniture:
   # garage
-  - {label: workbench, box: [0.2, 0.15, 3.0, 0.85], height: 0.9, color: saddlebrown}
+  - {label: workbench, box: [0.2, 0.15, 3.0, 0.85], height: 0.5, color: saddlebrown}  # low (0.5 m): the cameras are 0.6 m up and cannot see what lies flat on a 0.9 m top
   - {label: tool cabinet, box: [0.15, 1.5, 0.65, 4.0], height: 1.2, color: firebrick}
   - {label: storage shelf, box: [4.3, 0.2, 4.85, 2.6], height: 1.8, color: gray}
   - {label: lawn mower, box: [2.5, 2.5, 3.3, 3.2], height: 0.9, color: green}
@@ -89,7 +89,7 @@ furniture:
   # walk-in closet
   - {label: clothes rail, box: [5.7, 12.75, 8.35, 12.9], height: 1.9, color: whitesmoke}
   - {label: shoe shelf, box: [7.85, 10.7, 8.35, 11.9], height: 0.4, color: burlywood}
-  - {label: drawer unit, box: [5.7, 10.65, 6.6, 11.05], height: 0.9, color: white}
+  - {label: drawer unit, box: [5.7, 10.65, 6.6, 11.05], height: 0.5, color: white}  # low (0.5 m): the cameras are 0.6 m up and cannot see what lies flat on a 0.9 m top
   # bathroom
   - {label: bathtub, box: [5.65, 9.7, 8.35, 10.4], height: 0.6, color: white}
   - {label: toilet, box: [5.65, 7.65, 6.25, 8.35], height: 0.75, color: white}
@@ -147,7 +147,7 @@ objects:
   - {label: backpack, position: [10.6, 12.5], size: [0.3, 0.2, 0.45], color: royalblue, attributes: [nylon, zip, school, straps]}
   - {label: teddy bear, position: [11.3, 11.2], size: [0.25, 0.2, 0.3], color: tan, attributes: [plush, toy, soft]}
   # study
-  - {label: ruler, position: [15.6, 12.45], size: [0.3, 0.04, 0.01], color: silver, attributes: [metal, straight, 30 cm, engraved scale]}
+  - {label: ruler, position: [15.6, 12.45], size: [0.04, 0.01, 0.3], color: silver, attributes: [metal, straight, 30 cm, engraved scale]}  # standing in a pen cup
   - {label: laptop, position: [16.6, 12.5], size: [0.34, 0.24, 0.02], color: silver, attributes: [computer, electronic, aluminium]}
   - {label: pliers, position: [16.05, 12.45], size: [0.2, 0.06, 0.02], color: red, attributes: [steel, gripping, red handles, tool]}
   - {label: short black trash bin, position: [14.8, 12.5], size: [0.3, 0.3, 0.4], color: black, attributes: [plastic, short, office, open top]}

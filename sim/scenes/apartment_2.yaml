@@ -65,7 +65,7 @@ rooms:
 furniture:
   # garage
   - {label: car, box: [1.0, 0.5, 2.9, 4.6], height: 1.5, color: steelblue}
-  - {label: workbench, box: [5.0, 0.15, 6.85, 0.85], height: 0.9, color: saddlebrown}
+  - {label: workbench, box: [5.0, 0.15, 6.85, 0.85], height: 0.5, color: saddlebrown}  # low (0.5 m): the cameras are 0.6 m up and cannot see what lies flat on a 0.9 m top
   - {label: tool shelf, box: [6.3, 4.0, 6.85, 5.85], height: 1.2, color: gray}
   # mudroom
   - {label: mudroom bench, box: [0.15, 8.6, 2.0, 9.35], height: 0.45, color: peru}
@@ -81,7 +81,7 @@ furniture:
   - {label: armchair, box: [0.3, 9.7, 1.1, 10.5], height: 0.9, color: rosybrown}
   # hall
   - {label: shoe bench, box: [7.1, 0.15, 7.6, 1.2], height: 0.45, color: burlywood}
-  - {label: console table, box: [9.0, 5.0, 9.35, 6.5], height: 0.8, color: saddlebrown}
+  - {label: console table, box: [9.0, 5.0, 9.35, 6.5], height: 0.5, color: saddlebrown}  # low (0.5 m): the cameras are 0.6 m up and cannot see what lies flat on a 0.9 m top
   # living room
   - {label: sofa, box: [11.0, 6.0, 14.0, 6.85], height: 0.85, color: gray}
   - {label: coffee table, box: [11.8, 4.2, 13.2, 5.0], height: 0.45, color: saddlebrown}
@@ -99,7 +99,7 @@ furniture:
   # walk-in closet
   - {label: clothes rail, box: [15.3, 13.75, 16.85, 13.9], height: 1.9, color: whitesmoke}
   - {label: shoe shelf, box: [16.4, 11.15, 16.85, 12.8], height: 0.4, color: burlywood}
-  - {label: drawer unit, box: [14.65, 11.15, 15.5, 11.55], height: 0.9, color: white}
+  - {label: drawer unit, box: [14.65, 11.15, 15.5, 11.55], height: 0.5, color: white}  # low (0.5 m): the cameras are 0.6 m up and cannot see what lies flat on a 0.9 m top
   # bathroom
   - {label: shower, box: [16.0, 9.8, 16.85, 10.85], height: 2.0, color: lightcyan}
   - {label: vanity, box: [15.2, 7.15, 16.85, 7.7], height: 0.85, color: white}

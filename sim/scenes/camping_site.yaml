@@ -110,7 +110,7 @@ objects:
   - {label: fire extinguisher, position: [42.4, 4.2], size: [0.18, 0.18, 0.55], color: red, attributes: [metal, pressurized, safety, hose]}
   - {label: hammer, position: [48.0, 7.4], size: [0.33, 0.12, 0.04], color: dimgray, attributes: [steel head, claw, wooden handle, tool]}
   - {label: radio, position: [49.0, 7.4], size: [0.2, 0.08, 0.15], color: black, attributes: [two-way, antenna, electronic]}
-  - {label: trail map, position: [42.7, 7.2], size: [0.4, 0.3, 0.01], color: beige, attributes: [paper, folded, trails]}
+  - {label: trail map, position: [42.7, 7.2], size: [0.02, 0.4, 0.3], color: beige, attributes: [paper, folded, trails]}  # propped up on the shelf
   # picnic area
   - {label: red thermos, position: [23.5, 18.75], size: [0.09, 0.09, 0.28], color: red, attributes: [insulated, stainless steel, drink, screw lid]}
   - {label: umbrella, position: [31.2, 18.5], size: [0.08, 0.08, 0.9], color: black, attributes: [waterproof, folding, nylon canopy, curved handle]}

@@ -54,16 +54,18 @@ furniture:
   - {label: lockers, box: [10.2, 4.2, 11.0, 6.5], height: 1.9, color: gray}
   - {label: table, box: [15.0, 5.5, 17.0, 6.5], height: 0.75, color: lightgray}
   - {label: cabinet, box: [18.0, 4.2, 19.2, 4.8], height: 1.0, color: white}
-  # workshop
-  - {label: workbench, box: [10.2, 42.8, 16.0, 43.8], height: 0.9, color: saddlebrown}
-  - {label: workbench, box: [17.0, 42.8, 22.0, 43.8], height: 0.9, color: saddlebrown}
+  # workshop. The benches are low assembly benches (0.5 m): the robot's cameras are 0.5-0.6 m
+  # above the floor and could never see a flat tool lying on a 0.9 m bench top
+  # (tests/sim/test_tasks.py checks that every suite target can be seen).
+  - {label: workbench, box: [10.2, 42.8, 16.0, 43.8], height: 0.5, color: saddlebrown}
+  - {label: workbench, box: [17.0, 42.8, 22.0, 43.8], height: 0.5, color: saddlebrown}
   - {label: tool cabinet, box: [24.8, 40.0, 25.8, 43.8], height: 1.2, color: firebrick}
   - {label: lathe, box: [12.0, 34.0, 14.5, 35.2], height: 1.4, color: darkslategray}
   - {label: drill press, box: [20.0, 33.0, 20.8, 33.8], height: 1.7, color: darkgreen}
   - {label: coat hooks, box: [10.15, 36.0, 10.3, 37.2], height: 1.7, color: dimgray}
   # maintenance shed
-  - {label: storage shelf, box: [50.2, 43.2, 55.0, 43.8], height: 1.2, color: gray}
-  - {label: workbench, box: [56.5, 42.8, 61.7, 43.8], height: 0.9, color: saddlebrown}
+  - {label: storage shelf, box: [50.2, 43.2, 55.0, 43.8], height: 0.5, color: gray}
+  - {label: workbench, box: [56.5, 42.8, 61.7, 43.8], height: 0.5, color: saddlebrown}
   - {label: welding machine, box: [60.0, 40.0, 61.7, 41.2], height: 1.0, color: royalblue}
   - {label: coat hooks, box: [50.15, 37.0, 50.3, 38.5], height: 1.7, color: dimgray}
   # container yard: 20 ft and 40 ft shipping containers

@@ -85,7 +85,7 @@ furniture:
   - {label: guest chair, box: [14.8, 0.3, 15.6, 1.1], height: 0.9, color: dimgray}
   - {label: bookshelf, box: [15.4, 2.0, 15.85, 4.0], height: 2.0, color: sienna}
   # lab 102
-  - {label: lab bench, box: [16.3, 0.2, 23.7, 1.0], height: 0.9, color: whitesmoke}
+  - {label: lab bench, box: [16.3, 0.2, 23.7, 1.0], height: 0.5, color: whitesmoke}  # low (0.5 m): the cameras are 0.6 m up and cannot see what lies flat on a 0.9 m top
   - {label: lab island, box: [17.5, 2.2, 22.5, 3.0], height: 0.9, color: whitesmoke}
   # restroom 103
   - {label: sink counter, box: [24.2, 0.2, 25.5, 1.4], height: 0.85, color: white}

@@ -157,7 +157,7 @@ objects:
   - {label: stapler, position: [10.8, 0.5], size: [0.16, 0.05, 0.06], color: black, attributes: [metal, office, staples]}
   - {label: headphones, position: [12.0, 0.5], size: [0.18, 0.08, 0.2], color: black, attributes: [over-ear, padded, electronic, music]}
   - {label: pen holder, position: [13.0, 0.5], size: [0.08, 0.08, 0.1], color: black, attributes: [mesh, metal, pens, cylinder]}
-  - {label: laptop, position: [14.5, 0.5], size: [0.34, 0.24, 0.02], color: silver, attributes: [computer, electronic, aluminium]}
+  - {label: laptop, position: [14.5, 0.5], size: [0.34, 0.24, 0.22], color: silver, attributes: [computer, electronic, aluminium]}  # open (screen up)
   - {label: short black trash bin, position: [13.9, 1.6], size: [0.3, 0.3, 0.4], color: black, attributes: [plastic, short, office, open top]}
   - {label: desk phone, position: [16.5, 0.5], size: [0.2, 0.18, 0.08], color: black, attributes: [telephone, buttons, corded]}
   - {label: backpack, position: [17.0, 1.5], size: [0.3, 0.2, 0.45], color: navy, attributes: [nylon, zip, straps, laptop sleeve]}
@@ -168,7 +168,7 @@ objects:
   - {label: succulent, position: [14.5, 6.1], size: [0.12, 0.12, 0.2], color: olivedrab, attributes: [plant, small, pot]}
   - {label: desk lamp, position: [16.5, 6.1], size: [0.15, 0.15, 0.45], color: white, attributes: [metal, adjustable, electric]}
   - {label: keyboard, position: [8.5, 6.9], size: [0.44, 0.14, 0.03], color: black, attributes: [computer, keys, wireless]}
-  - {label: laptop, position: [12.5, 6.9], size: [0.34, 0.24, 0.02], color: gray, attributes: [computer, electronic, aluminium]}
+  - {label: laptop, position: [12.5, 6.9], size: [0.34, 0.24, 0.22], color: gray, attributes: [computer, electronic, aluminium]}  # open (screen up)
   - {label: monitor, position: [14.5, 6.8], size: [0.55, 0.18, 0.4], color: black, attributes: [screen, electronic, flat]}
   - {label: tape dispenser, position: [16.5, 6.9], size: [0.15, 0.06, 0.08], color: black, attributes: [plastic, office, sticky tape]}
   # open office, north: printer and lounge
@@ -192,7 +192,7 @@ objects:
   - {label: fire extinguisher, position: [11.0, 13.8], size: [0.18, 0.18, 0.55], color: red, attributes: [metal, pressurized, safety, hose]}
   # manager office 1
   - {label: walking cane, position: [4.2, 18.8], size: [0.05, 0.05, 0.9], color: black, attributes: [wooden, curved handle, walking aid, rubber tip]}
-  - {label: laptop, position: [2.5, 18.6], size: [0.34, 0.24, 0.02], color: black, attributes: [computer, electronic, thin]}
+  - {label: laptop, position: [2.5, 18.6], size: [0.34, 0.24, 0.22], color: black, attributes: [computer, electronic, thin]}  # open (screen up)
   - {label: desk phone, position: [3.6, 18.6], size: [0.2, 0.18, 0.08], color: black, attributes: [telephone, buttons, corded]}
   - {label: potted plant, position: [0.4, 19.5], size: [0.35, 0.35, 0.8], color: forestgreen, attributes: [leafy, ceramic pot, indoor plant]}
   # manager office 2

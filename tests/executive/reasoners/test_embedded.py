@@ -225,6 +225,10 @@ def test_verify_accepts_a_synonym_and_a_kind_of_the_target_but_not_a_sibling(
     assert reasoner.read_caption(shoes, _one("yellow rain boots")[0]).rejection is None
     plain = Target(name="jacket", prompts=["jacket"])
     assert reasoner.read_caption(plain, _one("brown leather jacket")[0]).rejection is None
+    # ... or a kind of it by one of its vocabulary aliases: "teddy bear | plush toy" is a toy.
+    toy = Target(name="toy", prompts=["soft toy", "toy"], attributes=["soft"])
+    assert reasoner.read_caption(toy, _one("tan teddy bear (plush, toy, soft)")[0]).rejection is None
+    assert reasoner.read_caption(toy, _one("white coffee mug (ceramic)")[0]).rejection is not None
     # Two kinds of the same thing are different objects.
     boots = Target(name="rain boots", need="rain", prompts=["rain boots"])
     assert reasoner.verify(boots, _one("white snow boots (insulated)", "rain boots")).node_id is None
