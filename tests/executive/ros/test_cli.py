@@ -149,8 +149,10 @@ class TwoProcesses:
 
     def instruct(self, text: str) -> dict[str, Any]:
         """Wait for the node and the bridge, send ``text``, wait for the mission's end; the final status."""
+        # A bound on start-up (imports, MiniLM and the reasoner's banks), not a speed check: a
+        # loaded 2-core machine took over 60 s.
         ready = self.spin_until(
-            lambda: bool(self.statuses) and self.instruction.get_subscription_count() > 0, 60.0
+            lambda: bool(self.statuses) and self.instruction.get_subscription_count() > 0, 180.0
         )
         assert ready, self.logs_tail()
         assert self.spin_until(lambda: self.node.count_publishers("/clock") > 0, 90.0), self.logs_tail()
