@@ -338,16 +338,10 @@ class EmbeddedReasoner:
         if named == wanted or key_of(wanted.split()) in self.knowledge.generics(named):
             return True
         named_words, wanted_words = named.split(), wanted.split()
-        for longer, shorter in ((named_words, wanted_words), (wanted_words, named_words)):
-            if len(longer) > len(shorter) and key_of(longer[-len(shorter) :]) == key_of(shorter):
-                return True
-        wanted_key = key_of(wanted_words)
-        for alias in self.knowledge.vocabulary.surfaces(named)[1:]:
-            alias_words = alias.split()
-            tail = alias_words[-len(wanted_words) :]
-            if len(alias_words) > len(wanted_words) and key_of(tail) == wanted_key:
-                return True
-        return False
+        if _ends_with(wanted_words, named_words):
+            return True
+        surfaces = self.knowledge.vocabulary.surfaces(named)  # the name itself, then its aliases
+        return any(_ends_with(surface.split(), wanted_words) for surface in surfaces)
 
     def label_room(self, object_labels: list[str]) -> str:
         """The room type whose description is most similar to the room's objects (``"unknown"`` if none)."""
@@ -960,3 +954,8 @@ def _cue_present(cue: str, words: list[str], parsed: ParsedInstruction) -> bool:
         if not inside_longer:
             return True
     return False
+
+
+def _ends_with(longer: list[str], shorter: list[str]) -> bool:
+    """True when ``longer`` has more words than ``shorter`` and ends with it (plurals folded)."""
+    return len(longer) > len(shorter) and key_of(longer[-len(shorter) :]) == key_of(shorter)
