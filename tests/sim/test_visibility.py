@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-
 import pytest
 
 from sim.scenes import Scene, load_scene, scene_from_dict
@@ -27,24 +25,16 @@ def _targets_by_scene() -> dict[str, list[str]]:
     return {scene: sorted(targets) for scene, targets in sorted(found.items())}
 
 
-@pytest.fixture(scope="module")
-def sims() -> Iterator[dict[str, Simulation]]:
-    made: dict[str, Simulation] = {}
-    yield made
-    for sim in made.values():
-        sim.close()
-
-
 @pytest.mark.parametrize(("scene", "targets"), sorted(_targets_by_scene().items()))
-def test_every_suite_target_is_visible_from_some_pose(scene: str, targets: list[str], sims) -> None:
-    sim = sims.setdefault(scene, Simulation.create(scene, "spot"))
+def test_every_suite_target_is_visible_from_some_pose(scene: str, targets: list[str]) -> None:
     hidden = []
-    for target in targets:
-        for obj in objects_matching(sim.scene, target):
-            view = best_view(sim, obj)
-            assert view.poses_tried > 0, f"{scene}/{obj.id}: no collision-free pose around it"
-            if view.pixels < MIN_PIXELS:
-                hidden.append(f"{obj.id} ({view.pixels} px, z={obj.z:.2f} m)")
+    with Simulation.create(scene, "spot") as sim:
+        for target in targets:
+            for obj in objects_matching(sim.scene, target):
+                view = best_view(sim, obj)
+                assert view.poses_tried > 0, f"{scene}/{obj.id}: no collision-free pose around it"
+                if view.pixels < MIN_PIXELS:
+                    hidden.append(f"{obj.id} ({view.pixels} px, z={obj.z:.2f} m)")
     assert not hidden, f"{scene}: targets no camera view shows: {', '.join(hidden)}"
 
 
