@@ -10,8 +10,9 @@ from dataclasses import dataclass
 
 import numpy as np
 import numpy.typing as npt
+from scipy import ndimage
 
-from memory.occupancy import FREE, OCCUPIED
+from memory.occupancy import FREE, OCCUPIED, UNKNOWN
 
 
 @dataclass(frozen=True)
@@ -27,6 +28,11 @@ class ApproachParams:
         sight_margin_m: the line of sight must pass at least this far from any other occupied
             cell, metres: a line that grazes a door jamb on the robot's map may cross it in the
             world (map cells are coarse and walls are thin).
+        support_radius_m: what the object stands on (a table, a bench, a shelf: the non-free cells
+            connected to the object's own cell, :func:`support_cells`) does not hide it within this
+            radius of its centre, metres, when no spot sees it past the footprint alone. The
+            cameras look over a table top that the LiDAR band marks occupied; a cup 0.5 m in from
+            the table's edge is in sight from beside the table. 0 turns this off.
     """
 
     min_distance_m: float = 0.5
@@ -34,14 +40,15 @@ class ApproachParams:
     clearance_m: float = 0.3
     object_radius_m: float = 0.35
     sight_margin_m: float = 0.1
+    support_radius_m: float = 0.7
 
     def __post_init__(self) -> None:
         if not 0.0 <= self.min_distance_m < self.max_distance_m:
             raise ValueError("need 0 <= min_distance_m < max_distance_m (metres)")
-        if self.clearance_m < 0.0 or self.sight_margin_m < 0.0:
+        if self.clearance_m < 0.0 or self.sight_margin_m < 0.0 or self.support_radius_m < 0.0:
             raise ValueError(
-                "clearance_m and sight_margin_m must be >= 0 m, "
-                f"got {self.clearance_m}, {self.sight_margin_m}"
+                "clearance_m, sight_margin_m and support_radius_m must be >= 0 m, "
+                f"got {self.clearance_m}, {self.sight_margin_m}, {self.support_radius_m}"
             )
 
 
@@ -89,6 +96,9 @@ def approach_point(
     """The free cell, between ``min_distance_m`` and ``max_distance_m`` from the object, with a
     known-free ``clearance_m`` around it and line of sight to the object, nearest the robot.
 
+    A spot that sees the object past its footprint alone is preferred; only when there is none is
+    the object's support (:func:`support_cells`, within ``support_radius_m``) looked over.
+
     Returns:
         The spot (cell centre, metres, map frame), or ``None`` when the map offers none yet.
     """
@@ -111,19 +121,55 @@ def approach_point(
         return None
     to_robot = np.hypot(xs - robot_xy[0], ys - robot_xy[1])
     target_rc = (int(np.clip(np.floor(orow), 0, h - 1)), int(np.clip(np.floor(oc), 0, w - 1)))
-    for flat in np.argsort(np.where(ok, to_robot, np.inf), axis=None):
-        i, j = np.unravel_index(flat, ok.shape)
-        if not ok[i, j]:
-            break
-        if line_of_sight(
-            state,
-            (rows[i, j], cols[i, j]),
-            target_rc,
-            p.object_radius_m / resolution,
-            int(np.ceil(p.sight_margin_m / resolution - 1e-9)),
-        ):
-            return (float(xs[i, j]), float(ys[i, j]))
+    ranked = np.argsort(np.where(ok, to_robot, np.inf), axis=None)[: int(ok.sum())]
+    order = [np.unravel_index(flat, ok.shape) for flat in ranked]
+    margin = int(np.ceil(p.sight_margin_m / resolution - 1e-9))
+    footprint = p.object_radius_m / resolution
+    sight_maps = [state]
+    if p.support_radius_m > 0.0:
+        sight_maps.append(without_support(state, target_rc, p.support_radius_m / resolution))
+    for sight_map in sight_maps:
+        for i, j in order:
+            if line_of_sight(sight_map, (rows[i, j], cols[i, j]), target_rc, footprint, margin):
+                return (float(xs[i, j]), float(ys[i, j]))
     return None
+
+
+def support_cells(
+    state: npt.NDArray[np.int8], object_rc: tuple[int, int], radius_cells: float
+) -> tuple[tuple[int, int, int, int], npt.NDArray[np.bool_]]:
+    """What the object at ``object_rc`` stands on, as the robot's map shows it.
+
+    The non-free cells (occupied or unknown) 8-connected to the object's own cell or its eight
+    neighbours, within ``radius_cells`` of the object's cell: a table top the LiDAR saw only at its
+    edge, the object's own footprint. An object on free floor has none beyond its own cells.
+
+    Returns:
+        ``((r0, r1, c0, c1), mask)``: the window of the grid (rows ``r0:r1``, cols ``c0:c1``) and
+        the support's cells in it.
+    """
+    h, w = state.shape
+    r, c = object_rc
+    span = int(np.ceil(radius_cells))
+    r0, r1, c0, c1 = max(0, r - span), min(h, r + span + 1), max(0, c - span), min(w, c + span + 1)
+    rows, cols = np.mgrid[r0:r1, c0:c1]
+    near = np.hypot(rows - r, cols - c) <= radius_cells
+    labels, _ = ndimage.label(near & (state[r0:r1, c0:c1] != FREE), structure=np.ones((3, 3), dtype=bool))
+    seeds = labels[max(0, r - 1 - r0) : r + 2 - r0, max(0, c - 1 - c0) : c + 2 - c0]
+    ids = np.unique(seeds[seeds > 0])
+    return (r0, r1, c0, c1), np.isin(labels, ids) & (labels > 0)
+
+
+def without_support(
+    state: npt.NDArray[np.int8], object_rc: tuple[int, int], radius_cells: float
+) -> npt.NDArray[np.int8]:
+    """A copy of ``state`` where the occupied cells of the object's support (:func:`support_cells`)
+    are unknown: the map a line of sight to an object on a table is checked against."""
+    (r0, r1, c0, c1), support = support_cells(state, object_rc, radius_cells)
+    out = state.copy()
+    window = out[r0:r1, c0:c1]
+    window[support & (window == OCCUPIED)] = UNKNOWN
+    return out
 
 
 def _clear(

@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 
 from memory.occupancy import FREE, OCCUPIED, UNKNOWN
-from skills.approach import ApproachParams, approach_point, line_of_sight
+from skills.approach import ApproachParams, approach_point, line_of_sight, support_cells, without_support
 
 
 def _room() -> np.ndarray:
@@ -36,7 +36,8 @@ def test_a_wall_between_forces_the_far_side_and_unknown_space_is_never_chosen() 
     spot = approach_point(state, 0.1, (0.0, 0.0), (2.0, 2.0), (0.5, 2.0))
     assert spot is not None and spot[0] > 1.5
     state[:, 16:] = UNKNOWN
-    assert approach_point(state, 0.1, (0.0, 0.0), (2.0, 2.0), (0.5, 2.0)) is None
+    no_support = ApproachParams(support_radius_m=0.0)
+    assert approach_point(state, 0.1, (0.0, 0.0), (2.0, 2.0), (0.5, 2.0), no_support) is None
 
 
 def test_bad_params_are_rejected() -> None:
@@ -51,3 +52,49 @@ def test_a_line_that_grazes_an_occupied_cell_is_blocked_with_a_margin() -> None:
     assert not line_of_sight(state, (10, 5), (10, 30), margin_cells=1)
     # The object's own footprint stays exempt, margin or not.
     assert line_of_sight(state, (10, 5), (10, 16), ignore_near_b_cells=2.0, margin_cells=1)
+
+
+def _table_room() -> np.ndarray:
+    """A 4 m room with a 1.6 m x 1.2 m table at x 1.2..2.8, y 1.4..2.6: the LiDAR saw its edge
+    (occupied ring), never its top (unknown inside)."""
+    state = _room()
+    state[14:27, 12:29] = OCCUPIED
+    state[15:26, 13:28] = UNKNOWN
+    return state
+
+
+def test_the_support_is_the_non_free_region_around_the_object_within_the_radius() -> None:
+    state = _table_room()
+    (r0, _, c0, _), support = support_cells(state, (20, 20), radius_cells=7.0)
+    assert support[20 - r0, 20 - c0] and support[14 - r0, 20 - c0]  # its top and its edge
+    assert not support[26 - r0, 26 - c0]  # the table corner, 0.85 m away: beyond the radius
+    # The room's wall is not connected to the table: never part of its support.
+    (r0, _, c0, _), support = support_cells(state, (20, 20), radius_cells=30.0)
+    assert not support[0 - r0, 20 - c0]
+    # An object on free floor stands on nothing.
+    _, support = support_cells(state, (5, 5), radius_cells=7.0)
+    assert not support.any()
+
+
+def test_an_object_in_the_middle_of_a_table_is_approached_from_beside_the_table() -> None:
+    state = _table_room()
+    # The cup at (2.05, 2.05) is 0.6 m in from the table's south edge: its edge hides it on the map.
+    strict = ApproachParams(max_distance_m=1.1, support_radius_m=0.0)
+    assert approach_point(state, 0.1, (0.0, 0.0), (2.05, 2.05), (2.0, 0.5), strict) is None
+    spot = approach_point(
+        state, 0.1, (0.0, 0.0), (2.05, 2.05), (2.0, 0.5), ApproachParams(max_distance_m=1.1)
+    )
+    assert spot is not None and spot[1] < 1.4  # south of the table, on the robot's side
+    assert 0.5 <= np.hypot(spot[0] - 2.05, spot[1] - 2.05) <= 1.1
+    cleared = without_support(state, (20, 20), 7.0)
+    assert cleared[14, 20] == UNKNOWN and cleared[0, 20] == OCCUPIED  # the edge, not the wall
+
+
+def test_a_spot_that_sees_past_the_footprint_is_preferred_over_one_that_looks_over_the_support() -> None:
+    state = _table_room()
+    # A cup on the table's west end, 0.3 m in: seen from the west past its footprint alone.
+    params = ApproachParams(max_distance_m=1.1)
+    spot = approach_point(state, 0.1, (0.0, 0.0), (1.45, 2.0), (2.0, 0.5), params)
+    assert spot is not None
+    cells = (int(spot[1] / 0.1), int(spot[0] / 0.1))
+    assert line_of_sight(state, cells, (20, 14), params.object_radius_m / 0.1, 1)

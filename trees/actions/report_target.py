@@ -6,7 +6,7 @@ import math
 
 from py_trees.common import Status
 
-from skills.approach import ApproachParams, line_of_sight
+from skills.approach import ApproachParams, line_of_sight, without_support
 from skills.verification import VerificationResult
 from trees.base import MissionBehaviour
 from trees.context import MissionContext
@@ -19,7 +19,8 @@ class ReportTarget(MissionBehaviour):
 
     The robot must stand within ``report_radius_m`` of the object's estimated position and see it
     on its own map (:func:`skills.approach.line_of_sight`: no occupied cell between them, outside
-    the object's footprint; a goal snapped behind a wall does not count); otherwise FAILURE and
+    the object's footprint and what it stands on, :func:`skills.approach.support_cells`; a goal
+    snapped behind a wall does not count); otherwise FAILURE and
     nothing is reported. The approach point was chosen with a wider sight margin, so standing
     near it passes.
 
@@ -89,4 +90,11 @@ class ReportTarget(MissionBehaviour):
             return False
         res = grid.resolution
         margin = math.ceil(self.sight.sight_margin_m / res - 1e-9)
-        return line_of_sight(grid.state, cells[0], cells[1], self.sight.object_radius_m / res, margin)
+        footprint = self.sight.object_radius_m / res
+        if line_of_sight(grid.state, cells[0], cells[1], footprint, margin):
+            return True
+        if self.sight.support_radius_m <= 0.0:
+            return False
+        object_rc = (int(cells[1][0]), int(cells[1][1]))
+        seen_over = without_support(grid.state, object_rc, self.sight.support_radius_m / res)
+        return line_of_sight(seen_over, cells[0], cells[1], footprint, margin)

@@ -6,9 +6,10 @@ import pytest
 from py_trees.common import Status
 
 from memory.images import ImageMemory
-from memory.occupancy import FREE, OCCUPIED
+from memory.occupancy import FREE, OCCUPIED, UNKNOWN
 from memory.scene_graph import ObjectStatus, SceneGraph
 from memory.types import Pose2D
+from skills.approach import ApproachParams
 from skills.instances import InstancePool
 from skills.perception import Detection, DetectionRegion
 from skills.scoring import VLScoreBook
@@ -122,3 +123,20 @@ def test_an_object_behind_a_wall_on_the_map_is_not_reported(make_ctx, wall_rows)
     leaf = ReportTarget(ctx, "umbrella")
     leaf.tick_once()
     assert leaf.status == Status.SUCCESS and len(ctx.semantic.reports) == 1
+
+
+@pytest.mark.parametrize("support_radius_m, reported", [(0.7, True), (0.0, False)])
+def test_an_object_on_a_table_is_reported_over_the_table_edge(make_ctx, support_radius_m, reported) -> None:
+    ctx, _ = _setup(make_ctx, Pose2D(1.0, 1.0, 0.0))  # 1 m west of the object, both on row 10
+    # A table at x 1.5..2.6 m, y 0.5..1.6 m: the LiDAR saw its edge, never its top; the object is
+    # 0.5 m in from the west edge, which hides it on the map unless the support is looked over.
+    state = ctx.grid.state
+    state[5:17, 15:27] = OCCUPIED
+    state[6:16, 16:26] = UNKNOWN
+    _verify(ctx)
+    leaf = ReportTarget(
+        ctx, "umbrella", sight=ApproachParams(sight_margin_m=0.0, support_radius_m=support_radius_m)
+    )
+    leaf.tick_once()
+    assert (leaf.status == Status.SUCCESS) is reported
+    assert len(ctx.semantic.reports) == int(reported)
