@@ -1,6 +1,6 @@
 """Target-set accuracy of a reasoner's first plan on the seen and unseen instruction sets.
 
-``python -m executive.reasoner_eval [--json FILE] [--set seen|unseen|blind|dev2|all]`` prints
+``python -m executive.reasoner_eval [--json FILE] [--set seen|unseen|blind|blind2|dev2|all]`` prints
 each set's accuracy, the per-kind breakdown, every failure and the decomposition latency.
 
 Definitions (also in docs/reasoner.md):
@@ -46,14 +46,17 @@ SETS = {
     "seen": EVAL_DIR / "seen.yaml",
     "unseen": EVAL_DIR / "unseen.yaml",
     "blind": EVAL_DIR / "unseen_blind.yaml",
+    "blind2": EVAL_DIR / "unseen_blind2.yaml",
     "dev2": EVAL_DIR / "unseen_dev2.yaml",
 }
 """The instruction sets: ``seen`` (the knowledge base's own kinds), ``unseen`` (concepts outside
 it, written before tuning but read since: a development set now), ``blind`` (written on
 2026-12-14 by someone who had not read the reasoner or its results; never used for tuning),
-``dev2`` (a second development set of everyday concepts outside the knowledge base, written before
-it was first measured; read and used for tuning like ``unseen``)."""
-HELD_OUT = frozenset({"blind"})
+``blind2`` (a second blind set, written the same way in a later session, after ``blind`` had been
+run several times for its totals; never used for tuning), ``dev2`` (a second development set
+of everyday concepts outside the knowledge base, written before it was first measured; read and
+used for tuning like ``unseen``)."""
+HELD_OUT = frozenset({"blind", "blind2"})
 """Sets whose failures are not printed (only their totals), so reading them cannot tune the reasoner;
 ``--show-held-out-failures`` prints them anyway."""
 KINDS = ("implicit", "hierarchical", "social", "multi_target", "description", "count")

@@ -43,8 +43,9 @@ def test_the_sets_are_big_enough_and_well_formed() -> None:
     assert not {case.instruction for case in seen} & {case.instruction for case in unseen}
 
 
-def test_the_second_development_set_loads_and_names_vocabulary_objects() -> None:
-    cases = load_cases(SETS["dev2"])
+@pytest.mark.parametrize("name", ["dev2", "blind2"])
+def test_the_later_sets_load_and_name_vocabulary_objects(name: str) -> None:
+    cases = load_cases(SETS[name])
     assert len(cases) >= 30
     assert {case.kind for case in cases} == set(reasoner_eval.KINDS)
     vocabulary = default_knowledge().vocabulary
