@@ -144,7 +144,9 @@ class ObjectNode:
         label: the prompt with the highest score so far (what the detector thinks it is).
         centroid: ``(x, y, z)`` confidence-weighted mean of the observations, map frame, metres.
         confidence: highest detection score of any observation, 0..1.
-        best_pose: robot pose at the best (highest-scoring) observation.
+        best_pose: robot pose at the best (highest-scoring) observation; for an object known before
+            it was seen (:meth:`SceneGraph.add_known_object`), its own position until it is first
+            seen, then the pose of that first sighting.
         best_image_id: image-memory id of the best view, or None.
         best_time: capture time of the best view, seconds.
         observations: number of observations merged into the node.
@@ -891,6 +893,9 @@ class SceneGraph:
         better_view = best.confidence > node.confidence
         if better_view:
             changes.update(confidence=w, best_pose=pose, best_time=float(best.t))
+        elif node.observations == 0:
+            # A known object's first sighting: where it was seen from (its confidence stays).
+            changes.update(best_pose=pose, best_time=float(best.t))
         node = replace(node, **changes)
         self._graph.nodes[node_id]["node"] = node
         if better_view and image_id_fn is not None:

@@ -6,6 +6,7 @@ row along +y).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -33,6 +34,10 @@ class ApproachParams:
             radius of its centre, metres, when no spot sees it past the footprint alone. The
             cameras look over a table top that the LiDAR band marks occupied; a cup 0.5 m in from
             the table's edge is in sight from beside the table. 0 turns this off.
+        seen_side_deg: the support is looked over only from less than this angle, at the object,
+            away from the direction a camera saw it from (:func:`on_seen_side`), degrees: on a 2D
+            map a wall with a shelf behind it looks like a table's edge, and the shelf is seen
+            from its own room, the far side of the wall.
     """
 
     min_distance_m: float = 0.5
@@ -41,6 +46,7 @@ class ApproachParams:
     object_radius_m: float = 0.35
     sight_margin_m: float = 0.1
     support_radius_m: float = 0.7
+    seen_side_deg: float = 135.0
 
     def __post_init__(self) -> None:
         if not 0.0 <= self.min_distance_m < self.max_distance_m:
@@ -92,12 +98,15 @@ def approach_point(
     object_xy: tuple[float, float],
     robot_xy: tuple[float, float],
     params: ApproachParams | None = None,
+    seen_from_xy: tuple[float, float] | None = None,
 ) -> tuple[float, float] | None:
     """The free cell, between ``min_distance_m`` and ``max_distance_m`` from the object, with a
     known-free ``clearance_m`` around it and line of sight to the object, nearest the robot.
 
     A spot that sees the object past its footprint alone is preferred; only when there is none is
-    the object's support (:func:`support_cells`, within ``support_radius_m``) looked over.
+    the object's support (:func:`support_cells`, within ``support_radius_m``) looked over, and only
+    from the side a camera saw the object from (:func:`on_seen_side` of ``seen_from_xy``; never
+    when that is ``None``): on a 2D map a wall with a shelf behind it looks like a table's edge.
 
     Returns:
         The spot (cell centre, metres, map frame), or ``None`` when the map offers none yet.
@@ -125,14 +134,36 @@ def approach_point(
     order = [np.unravel_index(flat, ok.shape) for flat in ranked]
     margin = int(np.ceil(p.sight_margin_m / resolution - 1e-9))
     footprint = p.object_radius_m / resolution
-    sight_maps = [state]
-    if p.support_radius_m > 0.0:
-        sight_maps.append(without_support(state, target_rc, p.support_radius_m / resolution))
-    for sight_map in sight_maps:
-        for i, j in order:
-            if line_of_sight(sight_map, (rows[i, j], cols[i, j]), target_rc, footprint, margin):
-                return (float(xs[i, j]), float(ys[i, j]))
+    for i, j in order:
+        if line_of_sight(state, (rows[i, j], cols[i, j]), target_rc, footprint, margin):
+            return (float(xs[i, j]), float(ys[i, j]))
+    if p.support_radius_m <= 0.0 or seen_from_xy is None:
+        return None
+    seen_over = without_support(state, target_rc, p.support_radius_m / resolution)
+    for i, j in order:
+        spot = (float(xs[i, j]), float(ys[i, j]))
+        if on_seen_side(spot, object_xy, seen_from_xy, p.seen_side_deg) and line_of_sight(
+            seen_over, (rows[i, j], cols[i, j]), target_rc, footprint, margin
+        ):
+            return spot
     return None
+
+
+def on_seen_side(
+    xy: tuple[float, float],
+    object_xy: tuple[float, float],
+    seen_from_xy: tuple[float, float],
+    max_angle_deg: float = 135.0,
+) -> bool:
+    """Whether ``xy`` lies on the side of the object it was seen from: less than ``max_angle_deg``,
+    at the object, between the directions to ``xy`` and to ``seen_from_xy`` (map frame, metres).
+    False when either point is the object's own position (a known object never seen)."""
+    sx, sy = seen_from_xy[0] - object_xy[0], seen_from_xy[1] - object_xy[1]
+    px, py = xy[0] - object_xy[0], xy[1] - object_xy[1]
+    norms = math.hypot(sx, sy) * math.hypot(px, py)
+    if math.hypot(sx, sy) < 0.2 or norms == 0.0:
+        return False
+    return (px * sx + py * sy) / norms > math.cos(math.radians(max_angle_deg))
 
 
 def support_cells(

@@ -463,14 +463,19 @@ def test_a_known_object_is_a_node_that_keeps_its_position_when_seen() -> None:
     assert (node.label, node.confidence, node.observations, node.caption) == (
         "umbrella", 1.0, 0, "a black umbrella"
     )
+    assert (node.best_pose.x, node.best_pose.y) == (2.0, 1.0)  # not seen from anywhere yet
     assert graph.relevance(node_id, "umbrella") == pytest.approx(1.0)
     # A later detection joins the node, but the known position outweighs it.
-    [touched] = graph.integrate([det("umbrella", 0.7, (2.3, 1.2, 0.5))], Pose2D(0.0, 0.0, 0.0))
+    [touched] = graph.integrate([det("umbrella", 0.7, (2.3, 1.2, 0.5))], Pose2D(0.5, 0.2, 0.0))
     assert touched == node_id
     merged = graph.object(node_id)
     assert merged.observations == 1
     assert merged.centroid[0] == pytest.approx(2.0, abs=1e-5)
     assert merged.centroid[1] == pytest.approx(1.0, abs=1e-5)
+    # The first sighting is where it was seen from; its confidence stays the known one.
+    assert (merged.best_pose.x, merged.best_pose.y, merged.confidence) == (0.5, 0.2, 1.0)
+    graph.integrate([det("umbrella", 0.6, (2.0, 1.0, 0.5))], Pose2D(3.0, 3.0, 0.0))
+    assert graph.object(node_id).best_pose.x == 0.5
 
 
 @pytest.mark.parametrize(("label", "confidence", "weight"), [(" ", 1.0, 1.0), ("cup", 1.5, 1.0), ("cup", 0.5, 0.0)])

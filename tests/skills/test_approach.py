@@ -2,7 +2,14 @@ import numpy as np
 import pytest
 
 from memory.occupancy import FREE, OCCUPIED, UNKNOWN
-from skills.approach import ApproachParams, approach_point, line_of_sight, support_cells, without_support
+from skills.approach import (
+    ApproachParams,
+    approach_point,
+    line_of_sight,
+    on_seen_side,
+    support_cells,
+    without_support,
+)
 
 
 def _room() -> np.ndarray:
@@ -81,11 +88,15 @@ def test_an_object_in_the_middle_of_a_table_is_approached_from_beside_the_table(
     # The cup at (2.05, 2.05) is 0.6 m in from the table's south edge: its edge hides it on the map.
     strict = ApproachParams(max_distance_m=1.1, support_radius_m=0.0)
     assert approach_point(state, 0.1, (0.0, 0.0), (2.05, 2.05), (2.0, 0.5), strict) is None
-    spot = approach_point(
-        state, 0.1, (0.0, 0.0), (2.05, 2.05), (2.0, 0.5), ApproachParams(max_distance_m=1.1)
-    )
+    params = ApproachParams(max_distance_m=1.1)
+    # Never seen (a known object's own position as its view): the support is not looked over.
+    assert approach_point(state, 0.1, (0.0, 0.0), (2.05, 2.05), (2.0, 0.5), params, (2.05, 2.05)) is None
+    spot = approach_point(state, 0.1, (0.0, 0.0), (2.05, 2.05), (2.0, 0.5), params, seen_from_xy=(1.8, 0.6))
     assert spot is not None and spot[1] < 1.4  # south of the table, on the robot's side
     assert 0.5 <= np.hypot(spot[0] - 2.05, spot[1] - 2.05) <= 1.1
+    # Seen from the north: the spot is north of the table, though the robot is south of it.
+    spot = approach_point(state, 0.1, (0.0, 0.0), (2.05, 2.05), (2.0, 0.5), params, seen_from_xy=(2.0, 3.5))
+    assert spot is not None and spot[1] > 2.6
     cleared = without_support(state, (20, 20), 7.0)
     assert cleared[14, 20] == UNKNOWN and cleared[0, 20] == OCCUPIED  # the edge, not the wall
 
@@ -94,7 +105,31 @@ def test_a_spot_that_sees_past_the_footprint_is_preferred_over_one_that_looks_ov
     state = _table_room()
     # A cup on the table's west end, 0.3 m in: seen from the west past its footprint alone.
     params = ApproachParams(max_distance_m=1.1)
-    spot = approach_point(state, 0.1, (0.0, 0.0), (1.45, 2.0), (2.0, 0.5), params)
+    spot = approach_point(state, 0.1, (0.0, 0.0), (1.45, 2.0), (2.0, 0.5), params, (2.0, 0.6))
     assert spot is not None
     cells = (int(spot[1] / 0.1), int(spot[0] / 0.1))
     assert line_of_sight(state, cells, (20, 14), params.object_radius_m / 0.1, 1)
+
+
+def test_a_shelf_behind_a_wall_is_looked_over_only_from_the_side_it_was_seen_from() -> None:
+    state = _room()
+    state[20, :] = OCCUPIED  # a wall along y = 2.0 m between a south and a north room
+    state[21:30, 1:39] = UNKNOWN  # north of it, a deep shelf wall to wall, its top never seen
+    state[30, 1:39] = OCCUPIED  # its front edge, seen from the north room
+    obj, robot = (2.05, 2.55), (2.0, 1.0)  # 0.5 m from the wall and from the shelf's edge
+    assert approach_point(state, 0.1, (0.0, 0.0), obj, robot) is None  # never seen: nothing
+    # Seen from the north room: approached from there, though the robot is in the south room.
+    spot = approach_point(state, 0.1, (0.0, 0.0), obj, robot, seen_from_xy=(2.0, 3.5))
+    assert spot is not None and spot[1] > 3.0
+    # The map alone cannot tell the wall from the shelf's edge: the side it was seen from decides.
+    spot = approach_point(state, 0.1, (0.0, 0.0), obj, robot, seen_from_xy=(2.0, 1.2))
+    assert spot is not None and spot[1] < 2.0
+
+
+def test_the_seen_side_is_an_angle_at_the_object_from_where_it_was_seen() -> None:
+    obj, seen = (0.0, 0.0), (0.0, 3.0)  # seen from the north
+    assert on_seen_side((0.0, 1.0), obj, seen)  # the same direction
+    assert on_seen_side((1.0, -0.5), obj, seen)  # 117 degrees away: beside it
+    assert not on_seen_side((0.3, -1.0), obj, seen)  # 163 degrees: the far side
+    assert not on_seen_side((1.0, -0.5), obj, seen, max_angle_deg=90.0)
+    assert not on_seen_side((0.0, 1.0), obj, (0.05, 0.0))  # never seen from anywhere else

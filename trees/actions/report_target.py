@@ -6,7 +6,7 @@ import math
 
 from py_trees.common import Status
 
-from skills.approach import ApproachParams, line_of_sight, without_support
+from skills.approach import ApproachParams, line_of_sight, on_seen_side, without_support
 from skills.verification import VerificationResult
 from trees.base import MissionBehaviour
 from trees.context import MissionContext
@@ -19,8 +19,9 @@ class ReportTarget(MissionBehaviour):
 
     The robot must stand within ``report_radius_m`` of the object's estimated position and see it
     on its own map (:func:`skills.approach.line_of_sight`: no occupied cell between them, outside
-    the object's footprint and what it stands on, :func:`skills.approach.support_cells`; a goal
-    snapped behind a wall does not count); otherwise FAILURE and
+    the object's footprint, or outside what it stands on (:func:`skills.approach.support_cells`)
+    when the robot stands on the side the object was seen from; a goal snapped behind a wall does
+    not count); otherwise FAILURE and
     nothing is reported. The approach point was chosen with a wider sight margin, so standing
     near it passes.
 
@@ -58,7 +59,7 @@ class ReportTarget(MissionBehaviour):
         if distance > self.report_radius_m:
             self.feedback_message = f"{distance:.1f} m from {node.label}: too far to report"
             return Status.FAILURE
-        if not self._in_sight(node.centroid[0], node.centroid[1]):
+        if not self._in_sight(node.xy, (node.best_pose.x, node.best_pose.y)):
             self.feedback_message = f"{node.label} is not in line of sight on the map: not reported"
             return Status.FAILURE
         report = TargetReport(
@@ -83,9 +84,9 @@ class ReportTarget(MissionBehaviour):
         self.feedback_message = f"reported {node.label} as {self.target_name}"
         return Status.SUCCESS
 
-    def _in_sight(self, x: float, y: float) -> bool:
+    def _in_sight(self, object_xy: tuple[float, float], seen_from_xy: tuple[float, float]) -> bool:
         grid, pose = self.ctx.grid, self.ctx.pose
-        cells = grid.world_to_cell([(pose.x, pose.y), (x, y)])
+        cells = grid.world_to_cell([(pose.x, pose.y), object_xy])
         if not bool(grid.in_bounds(cells).all()):
             return False
         res = grid.resolution
@@ -93,7 +94,9 @@ class ReportTarget(MissionBehaviour):
         footprint = self.sight.object_radius_m / res
         if line_of_sight(grid.state, cells[0], cells[1], footprint, margin):
             return True
-        if self.sight.support_radius_m <= 0.0:
+        if self.sight.support_radius_m <= 0.0 or not on_seen_side(
+            (pose.x, pose.y), object_xy, seen_from_xy, self.sight.seen_side_deg
+        ):
             return False
         object_rc = (int(cells[1][0]), int(cells[1][1]))
         seen_over = without_support(grid.state, object_rc, self.sight.support_radius_m / res)

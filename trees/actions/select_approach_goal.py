@@ -31,8 +31,9 @@ class SelectApproachGoal(MissionBehaviour):
         node = self.ctx.need_semantic().graph.object(result.node_id)
         grid, pose = self.ctx.grid, self.ctx.pose
         object_xy = (node.centroid[0], node.centroid[1])
+        seen_from = (node.best_pose.x, node.best_pose.y)
         spot = approach_point(
-            grid.state, grid.resolution, grid.origin, object_xy, (pose.x, pose.y), self.params
+            grid.state, grid.resolution, grid.origin, object_xy, (pose.x, pose.y), self.params, seen_from
         )
         if spot is None:
             spot = object_xy

@@ -20,7 +20,7 @@ from trees.semantic import SemanticMemory, TargetReport
 OBJECT_XY = (2.0, 1.0)
 
 
-def _setup(make_ctx, pose):
+def _setup(make_ctx, pose, seen_from=None):
     ctx = make_ctx(pose=pose)
     events = []
     ctx.emit = lambda event, /, **data: events.append((event, data))
@@ -37,7 +37,7 @@ def _setup(make_ctx, pose):
         "front",
         0.0,
     )
-    graph.integrate([det], pose)
+    graph.integrate([det], seen_from or pose)
     graph.set_status("obj_1", ObjectStatus.VERIFIED)
     images = ImageMemory(None)
     images.offer("obj_1", np.zeros((8, 8, 3), dtype=np.uint8), (0, 0, 4, 4), pose, 0.8)
@@ -140,3 +140,16 @@ def test_an_object_on_a_table_is_reported_over_the_table_edge(make_ctx, support_
     leaf.tick_once()
     assert (leaf.status == Status.SUCCESS) is reported
     assert len(ctx.semantic.reports) == int(reported)
+
+
+def test_the_support_is_looked_over_only_from_the_side_the_object_was_seen_from(make_ctx) -> None:
+    # Seen from (1.0, 1.0) (west); the robot now stands east of the table, 1 m from the object,
+    # on the far side of it: the table edge there is a wall as far as the map can tell.
+    ctx, _ = _setup(make_ctx, Pose2D(3.0, 1.0, 3.14), seen_from=Pose2D(1.0, 1.0, 0.0))
+    state = ctx.grid.state
+    state[5:17, 15:27] = OCCUPIED
+    state[6:16, 16:26] = UNKNOWN
+    _verify(ctx)
+    leaf = ReportTarget(ctx, "umbrella")
+    leaf.tick_once()
+    assert leaf.status == Status.FAILURE and ctx.semantic.reports == []
