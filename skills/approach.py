@@ -17,6 +17,20 @@ from memory.occupancy import FREE, OCCUPIED, UNKNOWN
 
 
 @dataclass(frozen=True)
+class Sighting:
+    """What the cameras told about an object, for looking over its support.
+
+    Attributes:
+        seen_from_xy: where the robot stood when a camera saw it (its best view), map frame,
+            metres; the object's own position when it was never seen (a known object).
+        object_z_m: height of its centre above the floor, metres.
+    """
+
+    seen_from_xy: tuple[float, float]
+    object_z_m: float
+
+
+@dataclass(frozen=True)
 class ApproachParams:
     """Parameters of the approach point.
 
@@ -38,6 +52,9 @@ class ApproachParams:
             away from the direction a camera saw it from (:func:`on_seen_side`), degrees: on a 2D
             map a wall with a shelf behind it looks like a table's edge, and the shelf is seen
             from its own room, the far side of the wall.
+        support_min_height_m: and only for an object whose centre is higher than this above the
+            floor, metres: an object on the floor stands on nothing (the unknown cells behind it
+            reach the wall it stands by).
     """
 
     min_distance_m: float = 0.5
@@ -45,8 +62,9 @@ class ApproachParams:
     clearance_m: float = 0.3
     object_radius_m: float = 0.35
     sight_margin_m: float = 0.1
-    support_radius_m: float = 0.7
+    support_radius_m: float = 0.6
     seen_side_deg: float = 135.0
+    support_min_height_m: float = 0.45
 
     def __post_init__(self) -> None:
         if not 0.0 <= self.min_distance_m < self.max_distance_m:
@@ -98,15 +116,14 @@ def approach_point(
     object_xy: tuple[float, float],
     robot_xy: tuple[float, float],
     params: ApproachParams | None = None,
-    seen_from_xy: tuple[float, float] | None = None,
+    sighting: Sighting | None = None,
 ) -> tuple[float, float] | None:
     """The free cell, between ``min_distance_m`` and ``max_distance_m`` from the object, with a
     known-free ``clearance_m`` around it and line of sight to the object, nearest the robot.
 
     A spot that sees the object past its footprint alone is preferred; only when there is none is
-    the object's support (:func:`support_cells`, within ``support_radius_m``) looked over, and only
-    from the side a camera saw the object from (:func:`on_seen_side` of ``seen_from_xy``; never
-    when that is ``None``): on a 2D map a wall with a shelf behind it looks like a table's edge.
+    the object's support (:func:`support_cells`, within ``support_radius_m``) looked over, from
+    where :func:`may_look_over_support` allows it (never without a ``sighting``).
 
     Returns:
         The spot (cell centre, metres, map frame), or ``None`` when the map offers none yet.
@@ -137,16 +154,48 @@ def approach_point(
     for i, j in order:
         if line_of_sight(state, (rows[i, j], cols[i, j]), target_rc, footprint, margin):
             return (float(xs[i, j]), float(ys[i, j]))
-    if p.support_radius_m <= 0.0 or seen_from_xy is None:
+    if p.support_radius_m <= 0.0 or sighting is None:
         return None
     seen_over = without_support(state, target_rc, p.support_radius_m / resolution)
     for i, j in order:
         spot = (float(xs[i, j]), float(ys[i, j]))
-        if on_seen_side(spot, object_xy, seen_from_xy, p.seen_side_deg) and line_of_sight(
-            seen_over, (rows[i, j], cols[i, j]), target_rc, footprint, margin
-        ):
+        if may_look_over_support(
+            seen_over, resolution, origin, spot, object_xy, sighting, p
+        ) and line_of_sight(seen_over, (rows[i, j], cols[i, j]), target_rc, footprint, margin):
             return spot
     return None
+
+
+def may_look_over_support(
+    seen_over: npt.NDArray[np.int8],
+    resolution: float,
+    origin: tuple[float, float],
+    xy: tuple[float, float],
+    object_xy: tuple[float, float],
+    sighting: Sighting,
+    params: ApproachParams,
+) -> bool:
+    """Whether the object's support may be looked over from ``xy`` (map frame, metres).
+
+    On a 2D map a wall with a shelf behind it looks like a table's edge, so three tests stand in
+    for the cameras: the object is raised (centre above ``support_min_height_m``: on something),
+    ``xy`` is on the side it was seen from (:func:`on_seen_side`), and ``xy`` is in sight of where
+    it was seen from on ``seen_over`` (the map without the support, :func:`without_support`): the
+    same room, not the far side of a wall.
+    """
+    if sighting.object_z_m <= params.support_min_height_m:
+        return False
+    if not on_seen_side(xy, object_xy, sighting.seen_from_xy, params.seen_side_deg):
+        return False
+    h, w = seen_over.shape
+    cells = [
+        (
+            int(np.clip(np.floor((y - origin[1]) / resolution), 0, h - 1)),
+            int(np.clip(np.floor((x - origin[0]) / resolution), 0, w - 1)),
+        )
+        for x, y in (xy, sighting.seen_from_xy)
+    ]
+    return line_of_sight(seen_over, cells[0], cells[1])
 
 
 def on_seen_side(

@@ -4,8 +4,10 @@ import pytest
 from memory.occupancy import FREE, OCCUPIED, UNKNOWN
 from skills.approach import (
     ApproachParams,
+    Sighting,
     approach_point,
     line_of_sight,
+    may_look_over_support,
     on_seen_side,
     support_cells,
     without_support,
@@ -62,21 +64,21 @@ def test_a_line_that_grazes_an_occupied_cell_is_blocked_with_a_margin() -> None:
 
 
 def _table_room() -> np.ndarray:
-    """A 4 m room with a 1.6 m x 1.2 m table at x 1.2..2.8, y 1.4..2.6: the LiDAR saw its edge
+    """A 4 m room with a 1.6 m x 1.0 m table at x 1.2..2.8, y 1.4..2.4: the LiDAR saw its edge
     (occupied ring), never its top (unknown inside)."""
     state = _room()
-    state[14:27, 12:29] = OCCUPIED
-    state[15:26, 13:28] = UNKNOWN
+    state[14:25, 12:29] = OCCUPIED
+    state[15:24, 13:28] = UNKNOWN
     return state
 
 
 def test_the_support_is_the_non_free_region_around_the_object_within_the_radius() -> None:
     state = _table_room()
-    (r0, _, c0, _), support = support_cells(state, (20, 20), radius_cells=7.0)
-    assert support[20 - r0, 20 - c0] and support[14 - r0, 20 - c0]  # its top and its edge
-    assert not support[26 - r0, 26 - c0]  # the table corner, 0.85 m away: beyond the radius
+    (r0, _, c0, _), support = support_cells(state, (19, 20), radius_cells=6.0)
+    assert support[19 - r0, 20 - c0] and support[14 - r0, 20 - c0]  # its top and its edge
+    assert not support[24 - r0, 26 - c0]  # the table corner, 0.8 m away: beyond the radius
     # The room's wall is not connected to the table: never part of its support.
-    (r0, _, c0, _), support = support_cells(state, (20, 20), radius_cells=30.0)
+    (r0, _, c0, _), support = support_cells(state, (19, 20), radius_cells=30.0)
     assert not support[0 - r0, 20 - c0]
     # An object on free floor stands on nothing.
     _, support = support_cells(state, (5, 5), radius_cells=7.0)
@@ -85,19 +87,20 @@ def test_the_support_is_the_non_free_region_around_the_object_within_the_radius(
 
 def test_an_object_in_the_middle_of_a_table_is_approached_from_beside_the_table() -> None:
     state = _table_room()
-    # The cup at (2.05, 2.05) is 0.6 m in from the table's south edge: its edge hides it on the map.
+    # The cup at (2.05, 1.95) is 0.5 m in from the table's long edges: they hide it on the map.
+    cup, robot = (2.05, 1.95), (2.0, 0.5)
     strict = ApproachParams(max_distance_m=1.1, support_radius_m=0.0)
-    assert approach_point(state, 0.1, (0.0, 0.0), (2.05, 2.05), (2.0, 0.5), strict) is None
+    assert approach_point(state, 0.1, (0.0, 0.0), cup, robot, strict) is None
     params = ApproachParams(max_distance_m=1.1)
     # Never seen (a known object's own position as its view): the support is not looked over.
-    assert approach_point(state, 0.1, (0.0, 0.0), (2.05, 2.05), (2.0, 0.5), params, (2.05, 2.05)) is None
-    spot = approach_point(state, 0.1, (0.0, 0.0), (2.05, 2.05), (2.0, 0.5), params, seen_from_xy=(1.8, 0.6))
+    assert approach_point(state, 0.1, (0.0, 0.0), cup, robot, params, Sighting(cup, 0.8)) is None
+    spot = approach_point(state, 0.1, (0.0, 0.0), cup, robot, params, Sighting((1.8, 0.6), 0.8))
     assert spot is not None and spot[1] < 1.4  # south of the table, on the robot's side
-    assert 0.5 <= np.hypot(spot[0] - 2.05, spot[1] - 2.05) <= 1.1
+    assert 0.5 <= np.hypot(spot[0] - cup[0], spot[1] - cup[1]) <= 1.1
     # Seen from the north: the spot is north of the table, though the robot is south of it.
-    spot = approach_point(state, 0.1, (0.0, 0.0), (2.05, 2.05), (2.0, 0.5), params, seen_from_xy=(2.0, 3.5))
-    assert spot is not None and spot[1] > 2.6
-    cleared = without_support(state, (20, 20), 7.0)
+    spot = approach_point(state, 0.1, (0.0, 0.0), cup, robot, params, Sighting((2.0, 3.5), 0.8))
+    assert spot is not None and spot[1] > 2.5
+    cleared = without_support(state, (19, 20), 6.0)
     assert cleared[14, 20] == UNKNOWN and cleared[0, 20] == OCCUPIED  # the edge, not the wall
 
 
@@ -105,7 +108,7 @@ def test_a_spot_that_sees_past_the_footprint_is_preferred_over_one_that_looks_ov
     state = _table_room()
     # A cup on the table's west end, 0.3 m in: seen from the west past its footprint alone.
     params = ApproachParams(max_distance_m=1.1)
-    spot = approach_point(state, 0.1, (0.0, 0.0), (1.45, 2.0), (2.0, 0.5), params, (2.0, 0.6))
+    spot = approach_point(state, 0.1, (0.0, 0.0), (1.45, 2.0), (2.0, 0.5), params, Sighting((2.0, 0.6), 0.8))
     assert spot is not None
     cells = (int(spot[1] / 0.1), int(spot[0] / 0.1))
     assert line_of_sight(state, cells, (20, 14), params.object_radius_m / 0.1, 1)
@@ -119,10 +122,10 @@ def test_a_shelf_behind_a_wall_is_looked_over_only_from_the_side_it_was_seen_fro
     obj, robot = (2.05, 2.55), (2.0, 1.0)  # 0.5 m from the wall and from the shelf's edge
     assert approach_point(state, 0.1, (0.0, 0.0), obj, robot) is None  # never seen: nothing
     # Seen from the north room: approached from there, though the robot is in the south room.
-    spot = approach_point(state, 0.1, (0.0, 0.0), obj, robot, seen_from_xy=(2.0, 3.5))
+    spot = approach_point(state, 0.1, (0.0, 0.0), obj, robot, sighting=Sighting((2.0, 3.5), 0.8))
     assert spot is not None and spot[1] > 3.0
     # The map alone cannot tell the wall from the shelf's edge: the side it was seen from decides.
-    spot = approach_point(state, 0.1, (0.0, 0.0), obj, robot, seen_from_xy=(2.0, 1.2))
+    spot = approach_point(state, 0.1, (0.0, 0.0), obj, robot, sighting=Sighting((2.0, 1.2), 0.8))
     assert spot is not None and spot[1] < 2.0
 
 
@@ -133,3 +136,29 @@ def test_the_seen_side_is_an_angle_at_the_object_from_where_it_was_seen() -> Non
     assert not on_seen_side((0.3, -1.0), obj, seen)  # 163 degrees: the far side
     assert not on_seen_side((1.0, -0.5), obj, seen, max_angle_deg=90.0)
     assert not on_seen_side((0.0, 1.0), obj, (0.05, 0.0))  # never seen from anywhere else
+
+
+def test_an_object_on_the_floor_by_a_wall_is_never_looked_at_through_the_wall() -> None:
+    state = _room()
+    state[20, :] = OCCUPIED  # a wall along y = 2.0 m; the robot is south of it
+    state[21:, 1:39] = UNKNOWN  # the north room, never seen but through a gap far east
+    obj, robot = (2.05, 2.55), (2.0, 1.0)  # 0.5 m north of the wall
+    # Seen from the south room's east end: the same side, within the angle. On the floor
+    # (centre 0.3 m up) it stands on nothing: the unknown cells behind it are not a support.
+    assert approach_point(state, 0.1, (0.0, 0.0), obj, robot, sighting=Sighting((3.5, 1.5), 0.3)) is None
+
+
+def test_the_support_is_looked_over_only_from_the_room_it_was_seen_from() -> None:
+    state = _room()
+    state[20, :] = OCCUPIED  # a wall along y = 2.0 m
+    state[21:30, 1:39] = UNKNOWN  # a deep shelf against its north face, top never seen
+    state[30, 1:39] = OCCUPIED
+    state[31:, 30:] = OCCUPIED  # the north room's east part is a block: seen from its west end
+    obj = (2.05, 2.55)
+    seen_over = without_support(state, (25, 20), 7.0)
+    params = ApproachParams()
+    seen = Sighting((0.5, 3.5), 0.8)  # from the north room's west end, far to the side
+    # South of the wall, 80 degrees from where it was seen: the angle allows it, the room not.
+    assert on_seen_side((1.2, 1.6), obj, seen.seen_from_xy)
+    assert not may_look_over_support(seen_over, 0.1, (0.0, 0.0), (1.2, 1.6), obj, seen, params)
+    assert may_look_over_support(seen_over, 0.1, (0.0, 0.0), (2.0, 3.5), obj, seen, params)

@@ -6,7 +6,7 @@ import math
 
 from py_trees.common import Status
 
-from skills.approach import ApproachParams, line_of_sight, on_seen_side, without_support
+from skills.approach import ApproachParams, Sighting, line_of_sight, may_look_over_support, without_support
 from skills.verification import VerificationResult
 from trees.base import MissionBehaviour
 from trees.context import MissionContext
@@ -20,8 +20,8 @@ class ReportTarget(MissionBehaviour):
     The robot must stand within ``report_radius_m`` of the object's estimated position and see it
     on its own map (:func:`skills.approach.line_of_sight`: no occupied cell between them, outside
     the object's footprint, or outside what it stands on (:func:`skills.approach.support_cells`)
-    when the robot stands on the side the object was seen from; a goal snapped behind a wall does
-    not count); otherwise FAILURE and
+    where :func:`skills.approach.may_look_over_support` allows it; a goal snapped behind a wall
+    does not count); otherwise FAILURE and
     nothing is reported. The approach point was chosen with a wider sight margin, so standing
     near it passes.
 
@@ -59,7 +59,8 @@ class ReportTarget(MissionBehaviour):
         if distance > self.report_radius_m:
             self.feedback_message = f"{distance:.1f} m from {node.label}: too far to report"
             return Status.FAILURE
-        if not self._in_sight(node.xy, (node.best_pose.x, node.best_pose.y)):
+        sighting = Sighting((node.best_pose.x, node.best_pose.y), node.centroid[2])
+        if not self._in_sight(node.xy, sighting):
             self.feedback_message = f"{node.label} is not in line of sight on the map: not reported"
             return Status.FAILURE
         report = TargetReport(
@@ -84,7 +85,7 @@ class ReportTarget(MissionBehaviour):
         self.feedback_message = f"reported {node.label} as {self.target_name}"
         return Status.SUCCESS
 
-    def _in_sight(self, object_xy: tuple[float, float], seen_from_xy: tuple[float, float]) -> bool:
+    def _in_sight(self, object_xy: tuple[float, float], sighting: Sighting) -> bool:
         grid, pose = self.ctx.grid, self.ctx.pose
         cells = grid.world_to_cell([(pose.x, pose.y), object_xy])
         if not bool(grid.in_bounds(cells).all()):
@@ -94,10 +95,15 @@ class ReportTarget(MissionBehaviour):
         footprint = self.sight.object_radius_m / res
         if line_of_sight(grid.state, cells[0], cells[1], footprint, margin):
             return True
-        if self.sight.support_radius_m <= 0.0 or not on_seen_side(
-            (pose.x, pose.y), object_xy, seen_from_xy, self.sight.seen_side_deg
-        ):
+        if self.sight.support_radius_m <= 0.0:
             return False
         object_rc = (int(cells[1][0]), int(cells[1][1]))
         seen_over = without_support(grid.state, object_rc, self.sight.support_radius_m / res)
-        return line_of_sight(seen_over, cells[0], cells[1], footprint, margin)
+        if not may_look_over_support(
+            seen_over, res, grid.origin, (pose.x, pose.y), object_xy, sighting, self.sight
+        ):
+            return False
+        # Over the support the line keeps the approach's margin from what still blocks (a door jamb
+        # beside the support): the spot was chosen with it, and the robot stops near the spot.
+        over_margin = max(margin, math.ceil(ApproachParams().sight_margin_m / res - 1e-9))
+        return line_of_sight(seen_over, cells[0], cells[1], footprint, over_margin)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from py_trees.common import Status
 
-from skills.approach import ApproachParams, approach_point
+from skills.approach import ApproachParams, Sighting, approach_point
 from skills.verification import VerificationResult
 from trees.base import MissionBehaviour
 from trees.context import Goal, GoalSource, MissionContext
@@ -31,9 +31,9 @@ class SelectApproachGoal(MissionBehaviour):
         node = self.ctx.need_semantic().graph.object(result.node_id)
         grid, pose = self.ctx.grid, self.ctx.pose
         object_xy = (node.centroid[0], node.centroid[1])
-        seen_from = (node.best_pose.x, node.best_pose.y)
+        sighting = Sighting((node.best_pose.x, node.best_pose.y), node.centroid[2])
         spot = approach_point(
-            grid.state, grid.resolution, grid.origin, object_xy, (pose.x, pose.y), self.params, seen_from
+            grid.state, grid.resolution, grid.origin, object_xy, (pose.x, pose.y), self.params, sighting
         )
         if spot is None:
             spot = object_xy
