@@ -253,7 +253,11 @@ def evaluate(reasoner: Reasoner, cases: list[EvalCase], name: str, vocabulary: V
             plan = reasoner.decompose(case.instruction, memory)
         except Exception as error:  # a failing backend is scored, not fatal
             latency = (time.perf_counter() - start) * 1000.0
-            _LOG.warning("decompose failed on %r: %s", case.instruction, error)
+            # A held-out set's instructions are never printed, not even in a warning.
+            if name in HELD_OUT:
+                _LOG.warning("decompose failed on a held-out instruction: %s", type(error).__name__)
+            else:
+                _LOG.warning("decompose failed on %r: %s", case.instruction, error)
             report.results.append(
                 CaseResult(case.instruction, case.kind, sorted(t.name for t in case.targets), [], False, 0,
                            [f"reasoner error: {error}"], case.room_hint, None, latency)

@@ -15,6 +15,15 @@ Decomposition = symbolic parse (``instruction.py``) + neural grounding with Mini
    above threshold, the instruction is matched against the whole vocabulary (>= 1000 names), so
    concepts the KB has never heard of still yield targets; objects the instruction merely
    mentions ("the pipe" in "measure the perimeter of a pipe") are excluded.
+4. Readings of abstract requests (all knowledge-driven, none tied to an instruction): a collective
+   request with two goals takes one object per goal ("what we need to row it and to stay afloat");
+   "the tool we use to X" is chosen by its own clause, outside the tool sections when that fits
+   clearly better; a pronoun after a situation cue ("set alight ... put it out") means that
+   situation; a context evoked only inside another item ("the novel he was reading") does not
+   choose for the other requests; a generic noun that one KB object alone refines ("medical
+   supplies", "hot drink") names it; a stated difficulty ("can't make out the small print") keeps
+   only the context's objects that overcome it; idioms are spelled out before embedding
+   (``text.plain_words``); what a request acts on ("keeps coffee hot") earns no name-word bonus.
 
 Replanning is symbolic (``symbolic.py``); ``verify`` scores best-view captions against the
 target description with attribute and look-alike terms; ``label_room`` compares the room's
@@ -32,6 +41,7 @@ import numpy.typing as npt
 
 from executive.plan import GoToTask, MemorySummary, Plan, SubtaskEvent, Target, normalise_name
 from executive.reasoners.instruction import (
+    DETERMINERS,
     HUES,
     InstructionParser,
     ItemRequest,
@@ -47,7 +57,7 @@ from executive.reasoners.knowledge import (
 )
 from executive.reasoners.protocol import Candidate, ReasonerError, Verification
 from executive.reasoners.symbolic import advance, next_subtasks
-from executive.reasoners.text import STOP_WORDS, content_stems, key_of, stem, tokenize
+from executive.reasoners.text import STOP_WORDS, content_stems, key_of, plain_words, stem, tokenize
 from skills.embeddings import Embedder, Vectors, cosine, shared_embedder
 
 _LOG = logging.getLogger(__name__)
@@ -83,6 +93,12 @@ class EmbeddedReasonerParams:
             context when that object fits the request better by more than this, and at least
             ``outside_context_threshold``.
         outside_context_threshold: see ``outside_context_margin``.
+        difficulty_margin: when the instruction states a difficulty ("can't make out the small
+            print"), a context expands only to the objects whose use fits overcoming it within this
+            of the best one.
+        poor_fit_threshold: below this fit, the active context's best object does not serve a
+            "something ..." request at all, and an outside object that fits better by
+            ``outside_context_margin`` wins even under ``outside_context_threshold``.
         name_discount: for an object with a known use, a purpose query's similarity to its name
             counts this much less than the similarity to its use ("NAME: USE").
         lexical_weight: cosine units added per unit of ``LexicalIndex`` score (shared word stems
@@ -109,6 +125,8 @@ class EmbeddedReasonerParams:
     description_threshold: float = 0.45
     outside_context_margin: float = 0.10
     outside_context_threshold: float = 0.50
+    poor_fit_threshold: float = 0.25
+    difficulty_margin: float = 0.10
     name_discount: float = 0.10
     lexical_weight: float = 0.08
     lexical_cap: float = 2.0
@@ -369,7 +387,8 @@ class EmbeddedReasoner:
         # stated goal ("to tighten a bolt") is embedded on its own, to choose objects by use.
         described = [item for item in parsed.items if _has_description(item)]
         goals = _goals(parsed)
-        extra = [item.description for item in described] + [f"an object used {goal}" for goal in goals]
+        extra = [plain_words(item.description) for item in described]
+        extra += [f"an object used {plain_words(goal)}" for goal in goals]
         vectors = self.embedder.embed(clauses + unknown + purpose_texts + extra)
         clause_vectors = vectors[: len(clauses)]
         head_vectors = vectors[len(clauses) : len(clauses) + len(unknown)]
@@ -392,6 +411,17 @@ class EmbeddedReasoner:
             if item.indefinite or self._is_event(item):
                 continue
             category = self._category_context(item.head)
+            if category is not None and id(item) in item_vectors and _has_relative_clause(item):
+                # "the tool we use to move the pallets": the item says itself what it is for.
+                self._choose_in_category(
+                    item,
+                    category,
+                    [(item_vectors[id(item)], item.description)],
+                    parsed,
+                    grounding,
+                    widen=True,
+                )
+                continue
             if category is not None:
                 # "check the garage for tools: something to knock a nail in": the purposes choose.
                 queries = [
@@ -410,10 +440,27 @@ class EmbeddedReasoner:
         gist = _mean_row(clause_vectors)[0]
         for request in singles:
             if id(request) not in consumed and id(request) in item_vectors:
+                governing = self._governing_contexts(active, request, parsed)
+                situation = self._situation_referent(request, governing, parsed)
+                own = item_vectors[id(request)]
+                if situation is not None:
+                    # "... set some cardboard alight. Find something to put it out": "it" is the fire.
+                    own = self.embedder.embed([_replace_pronouns(request.description, situation)])[0]
                 # The whole instruction says what "it" is ("the wine bottle ... something to open it").
-                query = _mean_row(np.vstack([item_vectors[id(request)], gist]))[0]
-                self._ground_single(request, query, active, parsed, grounding)
+                query = _mean_row(np.vstack([own, gist]))[0]
+                self._ground_single(request, query, governing, parsed, grounding)
                 consumed.add(id(request))
+        goal_queries = dict(zip(goals, goal_vectors, strict=True))
+        for request in parsed.items:
+            collective = request.indefinite and not request.single and not request.wear
+            if (
+                collective
+                and id(request) not in consumed
+                and self._ground_per_goal(request, goal_queries, active, parsed, grounding)
+            ):
+                consumed.add(id(request))
+                if not request.purpose:
+                    goal_queries = {}  # the instruction's goals are served once
         indefinite = [item for item in parsed.items if item.indefinite and id(item) not in consumed]
         if indefinite or not grounding.targets:
             single = bool(indefinite) and all(item.single and not item.wear for item in indefinite)
@@ -465,7 +512,9 @@ class EmbeddedReasoner:
         terms += [(word, 1.0) for word in content_stems(own_words)]
         verbs = purpose_verbs(own_words) or (purpose_verbs(list(parsed.tokens)) if not own else [])
         verb_terms = [(stem(verb), params.verb_weight) for verb in verbs]
-        lexical = np.minimum(self._lexical.scores(terms, verb_terms), params.lexical_cap)
+        # What the request acts on ("keeps *coffee* hot") names no instrument: only uses count it.
+        patients = frozenset(content_stems([word for name in parsed.incidental for word in name.split()]))
+        lexical = np.minimum(self._lexical.scores(terms, verb_terms, patients), params.lexical_cap)
         return params.lexical_weight * lexical
 
     def _choose_in_category(
@@ -475,8 +524,15 @@ class EmbeddedReasoner:
         queries: list[tuple[Vectors, str]],
         parsed: ParsedInstruction,
         grounding: Grounding,
+        *,
+        widen: bool = False,
     ) -> None:
-        """One object of the category (its context's objects and its vocabulary section) per purpose."""
+        """One object of the category (its context's objects and its vocabulary section) per purpose.
+
+        With ``widen``, an object outside the category that fits the purpose better by
+        ``outside_context_margin``, and at least ``outside_context_threshold``, wins: the word
+        "tool" is loose ("the tool we use to move pallets" is a pallet jack, no hand tool).
+        """
         vocabulary = self.knowledge.vocabulary
         members = [obj.name for obj in category.objects]
         for word in item.head.split()[-1:]:
@@ -484,9 +540,18 @@ class EmbeddedReasoner:
         members = [name for name in dict.fromkeys(members) if not self._is_incidental(name, parsed)]
         by_name = {obj.name: obj for obj in category.objects}
         rows = [self._name_index[name] for name in members]
+        params = self.params
         for query, own in queries:
-            scores = self._use_scores(query, self._lexical_bonus(parsed, own))[rows]
+            every = self._without_incidental(
+                self._use_scores(query, self._lexical_bonus(parsed, own)), parsed
+            )
+            scores = every[rows]
             name = members[int(np.argmax(scores))]
+            outside = int(np.argmax(every))
+            if widen and float(every[outside]) >= max(
+                float(np.max(scores)) + params.outside_context_margin, params.outside_context_threshold
+            ):
+                name, scores = vocabulary.names[outside], every
             obj = by_name.get(name)
             target = (
                 self._target(obj, category, item.attributes, 1)
@@ -508,7 +573,7 @@ class EmbeddedReasoner:
         grounding: Grounding,
     ) -> None:
         """A "something to X" request: the object whose name or use fits X best (active context first)."""
-        bonus = self._lexical_bonus(parsed, item.description)
+        bonus = self._lexical_bonus(parsed, plain_words(item.description))
         scores = self._without_incidental(self._use_scores(query, bonus), parsed)
         for target in grounding.targets:
             if target.name in self._name_index:
@@ -521,9 +586,11 @@ class EmbeddedReasoner:
                 obj = max(options, key=lambda option: float(scores[self._name_index[option.name]]))
                 inside = float(scores[self._name_index[obj.name]])
                 outside = float(scores[best])
-                if (
-                    outside <= inside + self.params.outside_context_margin
-                    or outside < self.params.outside_context_threshold
+                # The context's object wins unless an outside one fits clearly better and well, or
+                # clearly better while the context's best does not fit the request at all.
+                fits = inside >= self.params.poor_fit_threshold
+                if outside <= inside + self.params.outside_context_margin or (
+                    outside < self.params.outside_context_threshold and fits
                 ):
                     grounding.add(
                         self._target(obj, context, (), item.count),
@@ -592,6 +659,8 @@ class EmbeddedReasoner:
         if item.name is not None or self._category_context(item.head) is not None:
             return False
         words = item.head.split()
+        if self._refines(words[-1]):
+            return False  # "the formal outfit": a cue word may qualify a generic object noun
         # A participle says what happens ("smoke coming", "flooded basement"); an "-ing" word before
         # the head noun only classifies it ("hearing protectors", "climbing rope").
         if any(
@@ -621,26 +690,36 @@ class EmbeddedReasoner:
                     f"{item.head!r} -> {obj.name} ({category.name})",
                 )
             return
-        name = item.name or self._synonym(head_vector)
-        attributes = item.attributes
-        if name is None and len(item.head.split()) > 1 and self._refines(item.head.split()[-1]):
-            # "a formal outfit": the head noun is the last word, the rest describes it.
-            *modifiers, last = item.head.split()
-            name, attributes = last, tuple(dict.fromkeys([*attributes, *modifiers]))
-        if name is None and description_vector is not None:
-            name = self._described_object(description_vector, parsed)
-        name = name or item.head
         # A generic noun is itself evidence for a context that refines it ("coat" + showers ->
         # rain), so refinement also considers contexts that are merely similar enough.
         similar = [
             m for m in grounding.contexts if m not in active and m.score >= self.params.weak_context_threshold
         ]
+        attributes = item.attributes
+        *modifiers, last = item.head.split()
+        generic_head = item.name is None and bool(modifiers) and self._refines(last)
+        name = item.name
+        if generic_head and self._refine(last, active + evoked + similar) is not None:
+            # "the formal outfit" at a gala: the context refines the head noun before any near
+            # synonym of the whole phrase ("formal dress") is tried.
+            name, attributes = last, tuple(dict.fromkeys([*attributes, *modifiers]))
+        name = name or self._synonym(head_vector)
+        if name is None and generic_head:
+            # "a formal outfit": the head noun is the last word, the rest describes it.
+            name, attributes = last, tuple(dict.fromkeys([*attributes, *modifiers]))
+        if name is None and self._sole_refinement(item.head) is not None:
+            name = item.head  # "my hot drink": the one object that the KB says it means, see below
+        if name is None and description_vector is not None:
+            name = self._described_object(description_vector, parsed)
+        name = name or item.head
         refined = self._refine(name, active + evoked + similar)
         if refined is None and description_vector is not None and _has_relative_clause(item):
             refined = self._refine_by_description(name, description_vector)
             if refined is not None:
                 # "a jacket that will keep her dry" evokes rain for the footwear that follows.
                 evoked.append(next(m for m in grounding.contexts if m.context is refined[1]))
+        if refined is None and item.name is None and name == item.head:
+            refined = self._sole_refinement(name)
         if refined is not None:
             obj, context = refined
             grounding.add(
@@ -664,6 +743,97 @@ class EmbeddedReasoner:
             for obj in context.objects
             for generic in obj.is_a
         )
+
+    def _ground_per_goal(
+        self,
+        request: ItemRequest,
+        goal_queries: dict[str, Vectors],
+        active: list[ContextMatch],
+        parsed: ParsedInstruction,
+        grounding: Grounding,
+    ) -> bool:
+        """One object per stated goal for a collective request with two goals or more ("what we need
+        to row the boat and to keep dry"; "she has to X and then Y. Find what she needs"); a goal
+        that names an object already requested ("pack it into her *school bag*") is served by it.
+        The request's own purpose gives its goals, else the instruction's. Returns False (nothing
+        grounded) when there are fewer than two goals."""
+        own = [goal for goal in _goals_of([request.purpose]) if goal in goal_queries]
+        goals = own if request.purpose else list(goal_queries)
+        if len(goals) < 2:
+            return False
+        for goal in goals:
+            named = {m.canonical for m in self.knowledge.vocabulary.mentions(goal.split())}
+            if named & {target.name for target in grounding.targets}:
+                continue
+            # The goal is explicit: the rest of the instruction ("a hiker is overdue on the trails")
+            # would only pull every goal toward the same context.
+            query = goal_queries[goal]
+            step = ItemRequest(goal, None, "", indefinite=True, single=True, purpose=goal, description=goal)
+            self._ground_single(step, query, self._governing_contexts(active, request, parsed), parsed,
+                                grounding)  # fmt: skip
+        return True
+
+    def _governing_contexts(
+        self, active: list[ContextMatch], request: ItemRequest, parsed: ParsedInstruction
+    ) -> list[ContextMatch]:
+        """The active contexts that bear on ``request``: a context evoked only by a cue inside another
+        requested item ("the novel he was *reading*") is about that item, not about "something cosy
+        for his feet"; contexts found by similarity, or by a cue elsewhere, bear on every request."""
+        words = list(parsed.tokens)
+        for item in parsed.items:
+            if item is request or item.indefinite:
+                continue
+            start = _find_words(item.text.split(), words)
+            if start is not None:
+                words[start : start + len(item.text.split())] = [""] * len(item.text.split())
+        return [
+            match
+            for match in active
+            if match.cue is None or any(_cue_present(cue, words, parsed) for cue in match.context.cues)
+        ]
+
+    def _situation_referent(
+        self, request: ItemRequest, active: list[ContextMatch], parsed: ParsedInstruction
+    ) -> str | None:
+        """What a pronoun of ``request`` ("something to put *it* out") refers to when the instruction
+        names a situation before it by a cue word ("set the cardboard *alight*"): the name of the
+        cue's context whose cue comes last before the request; None when the request has no
+        pronoun or no cue comes before it."""
+        if not set(request.description.split()) & _SITUATION_PRONOUNS:
+            return None
+        words = list(parsed.tokens)
+        end = _find_words(request.text.split(), words)
+        before = words[: end if end is not None else len(words)]
+        named = {index for mention in parsed.mentions for index in range(mention.start, mention.end)}
+        # A cue word that names an object ("tent") is no situation.
+        situation_words = ["" if index in named else word for index, word in enumerate(before)]
+        best: tuple[int, str] | None = None
+        for match in active:
+            for cue in match.context.cues:
+                position = _last_position(cue.split(), situation_words)
+                if position is not None and (best is None or position > best[0]):
+                    best = (position, match.context.name)
+        if best is None:
+            return None
+        # An object named after the cue, other than as a place ("near the containers"), is what the
+        # pronoun means: "the tent pegs won't go in ... something to pound them with".
+        named_after = any(
+            best[0] < mention.start < len(before) and not _is_place(before, mention.start)
+            for mention in parsed.mentions
+        )
+        return None if named_after else best[1]
+
+    def _sole_refinement(self, noun: str) -> tuple[ContextObject, Context] | None:
+        """The one object that refines the generic ``noun`` in any context ("medical supplies" -> first
+        aid kit), None when none does or several different objects do ("jacket")."""
+        key = key_of(tokenize(noun))
+        options = [
+            (obj, context)
+            for context in self.knowledge.contexts
+            for obj in context.objects
+            if any(key_of(generic.split()) == key for generic in obj.is_a)
+        ]
+        return options[0] if options and len({obj.name for obj, _ in options}) == 1 else None
 
     def _described_object(self, query: Vectors, parsed: ParsedInstruction) -> str | None:
         """The vocabulary object an unknown noun's description names ("the aid he walks with"), if any."""
@@ -714,9 +884,24 @@ class EmbeddedReasoner:
             match for match in active[1:] if match.cue and match.score >= self.params.context_threshold
         ]
         covered: set[str] = set()
+        difficulty = _difficulty(parsed)
+        difficulty_scores = (
+            self._use_scores(self.embedder.embed([f"an object that helps when you {difficulty}"])[0])
+            if difficulty
+            else None
+        )
         for match in chosen:
             objects = [obj for obj in match.context.defaults if obj.wear] if wear else []
-            for obj in objects or list(match.context.defaults):
+            objects = objects or list(match.context.defaults)
+            if difficulty_scores is not None and len(objects) > 1:
+                # "she wants to read but can't make out the small print": of the context's objects,
+                # those that overcome the stated difficulty (reading glasses, not a book).
+                fit = {obj.name: float(difficulty_scores[self._name_index[obj.name]]) for obj in objects}
+                best_fit = max(fit.values())
+                objects = [
+                    obj for obj in objects if fit[obj.name] >= best_fit - self.params.difficulty_margin
+                ]
+            for obj in objects:
                 generic = set(obj.is_a)
                 if generic & covered:
                     continue  # a second context must not add a second jacket
@@ -889,6 +1074,59 @@ _SEVERAL = frozenset(
 _RELATIVE = frozenset({"that", "which", "who", "he", "she", "i", "we", "they", "you"})
 
 
+_SITUATION_PRONOUNS = frozenset({"it", "them"})
+# Words before a noun that make it a place: "near the shipping containers", "in the shed".
+_PLACE_WORDS = frozenset(
+    {"in", "on", "at", "near", "by", "beside", "behind", "under", "inside", "outside", "into", "onto", "from",
+     "across", "along", "around", "next", "over", "toward", "towards", "through"}
+)  # fmt: skip
+
+
+# Words that state what someone cannot do: "she *can't* make out the small print".
+_CANNOT = frozenset({"can't", "cannot", "couldn't", "unable", "struggles", "struggling"})
+
+
+def _difficulty(parsed: ParsedInstruction) -> str:
+    """The difficulty an instruction states: "cannot" and the words after its first "can't" to the end
+    of that clause ("she can't make out the small print" -> "cannot make out the small print");
+    "" when it states none."""
+    for clause in parsed.clauses:
+        words = tokenize(clause)
+        for index, word in enumerate(words):
+            if word in _CANNOT and index + 1 < len(words):
+                return " ".join(["cannot", *words[index + 1 :]])
+    return ""
+
+
+def _is_place(words: list[str], start: int) -> bool:
+    """True when the noun phrase whose name starts at ``start`` follows a place preposition."""
+    position = start - 1
+    while position >= 0 and words[position] in DETERMINERS:
+        position -= 1
+    return position >= 0 and words[position] in _PLACE_WORDS
+
+
+def _replace_pronouns(text: str, referent: str) -> str:
+    """``text`` with each "it"/"them" replaced by "the ``referent``" ("put it out" -> "put the fire out")."""
+    return " ".join(f"the {referent}" if word in _SITUATION_PRONOUNS else word for word in text.split())
+
+
+def _find_words(needle: list[str], words: list[str]) -> int | None:
+    """The start of the last occurrence of ``needle`` in ``words``, None when absent or empty."""
+    return _last_position(needle, words, exact=True)
+
+
+def _last_position(needle: list[str], words: list[str], *, exact: bool = False) -> int | None:
+    """The start of the last occurrence of ``needle`` in ``words`` (plurals folded unless ``exact``)."""
+    if not needle:
+        return None
+    for start in range(len(words) - len(needle), -1, -1):
+        piece = words[start : start + len(needle)]
+        if piece == needle or (not exact and key_of(piece) == key_of(needle)):
+            return start
+    return None
+
+
 def _has_relative_clause(item: ItemRequest) -> bool:
     """True for "a jacket that will keep her dry", "the shoes he wears": the clause qualifies the noun."""
     words = item.description.split()
@@ -905,8 +1143,13 @@ _GOAL_BREAK = (" and then ", " then ", " and to ", " so ")
 
 def _goals(parsed: ParsedInstruction) -> list[str]:
     """The separate goals the clauses state ("to bore a hole in the wall", "to tighten a bolt")."""
+    return _goals_of(list(parsed.purposes))
+
+
+def _goals_of(purposes: list[str]) -> list[str]:
+    """The separate goals of purpose phrases ("to move it ... and to stay safe" -> two goals)."""
     goals: list[str] = []
-    for purpose in parsed.purposes:
+    for purpose in purposes:
         if not purpose.startswith("to "):
             continue  # "for tools" names a thing, not a goal
         parts = [purpose]

@@ -7,6 +7,11 @@ noun (a vocabulary name when it is one), its count, its descriptive attributes (
 and whether it is *indefinite* ("something to measure the pipe", "what I need", "the
 equipment"), which leaves the choice of objects to the context. Everything that is not an
 item is context text, for the grounding step to match against the knowledge base.
+
+A few English patterns are read apart: the container of "pack everything into her school bag"
+is the item; "protection for her eyes" is the compound "eye protection"; a purpose that ends with
+its preposition ("the thing to cook on and some wood") ends the item; and a statement that
+something was delivered to the user ("a parcel arrived for me") asks for it.
 """
 
 from __future__ import annotations
@@ -592,7 +597,12 @@ class InstructionParser:
             at_place = previous in _PLACE_PREPOSITIONS and not _depleted_before(tokens, start)
             if previous in _LOCATIVE or at_place:
                 continue  # "in the kitchen", "next to the door": where it is, not what is wanted
-            if question or _lost_after(tokens, span[1]) or _depleted_before(tokens, start):
+            if (
+                question
+                or _lost_after(tokens, span[1])
+                or _depleted_before(tokens, start)
+                or _delivered_after(tokens, span[1])
+            ):
                 found.append((item, (span[0] + clause.offset, span[1] + clause.offset)))
         return found
 
@@ -696,6 +706,40 @@ class InstructionParser:
         """A capitalised word inside a clause that is no object name: a person ("Rob")."""
         return index > 0 and word[:1].isupper() and self.vocabulary.lookup(word) is None
 
+    def _guard_for_body_part(
+        self, tokens: list[str], index: int, head_end: int, end: int
+    ) -> tuple[str, str, int] | None:
+        """``(name, "eye protection", new head end)`` for "protection for her eyes" when the vocabulary
+        names the compound of body part and protective noun, else None."""
+        if head_end - index != 1 or tokens[index] not in _PROTECTIVE_NOUNS:
+            return None
+        position = head_end
+        if position >= end or tokens[position] != "for":
+            return None
+        position += 1
+        while position < end and tokens[position] in DETERMINERS:
+            position += 1
+        part = _BODY_PARTS.get(tokens[position]) if position < end else None
+        if part is None:
+            return None
+        compound = f"{part} {tokens[index]}"
+        name = self.vocabulary.lookup(compound)
+        return (name, compound, position + 1) if name is not None else None
+
+    def _packing_destination(
+        self, tokens: list[str], raw: list[str], start: int, index: int, end: int, mentions: list[Mention]
+    ) -> tuple[ItemRequest, tuple[int, int]] | None:
+        """The container of "pack everything into her school bag": what is packed is already at hand,
+        so the named container is the object wanted. None for any other phrase."""
+        if start == 0 or tokens[start - 1] not in _PACKING_VERBS or tokens[index] not in _EVERYTHING:
+            return None
+        if index + 1 >= end or tokens[index + 1] not in _INTO:
+            return None
+        found = self._item(tokens, raw, index + 2, end, mentions, run_on=False)
+        if found is None or found[0].indefinite or found[0].name is None:
+            return None
+        return found
+
     def _item(
         self,
         tokens: list[str],
@@ -727,6 +771,9 @@ class InstructionParser:
         if tokens[index] in _MODAL_NAMES and index + 1 < end and tokens[index + 1] in _MODAL_FOLLOWERS:
             return None  # "..., can you help?": a clause, not a noun phrase
         in_name = any(m.start == index and m.end > index + 1 for m in mentions)
+        destination = self._packing_destination(tokens, raw, start, index, end, mentions)
+        if destination is not None:
+            return destination
         state = next((i for i in range(index, end) if tokens[i] in _STATES), None)
         if (tokens[index] in INDEFINITE and not in_name) or state is not None:
             # The purpose ends where a room is named: "something to clean the air *in the guest room*".
@@ -759,6 +806,14 @@ class InstructionParser:
         words = tokens[index:head_end]
         if not words or all(word in _PRONOUNS for word in words):
             return None
+        guarded = self._guard_for_body_part(tokens, index, head_end, end)
+        if guarded is not None:
+            # "protection for her eyes" is "eye protection", a name the vocabulary may know.
+            guard_name, guard_head, guard_end = guarded
+            request = ItemRequest(
+                text, guard_name, guard_head, count=count, description=_describe(tokens[index:end])
+            )
+            return request, (index, guard_end)
         room = self._room_at(tokens, index)
         if room is not None and room[1] == len(words):
             return None  # "go to the kitchen": a place, not an object
@@ -796,6 +851,19 @@ class InstructionParser:
         )
 
 
+# Protective nouns that English also puts after the body part: "protection for the eyes" = "eye protection".
+_PROTECTIVE_NOUNS = frozenset({"protection", "protector", "protectors", "guard", "guards", "cover", "covers",
+                               "shield", "warmers"})  # fmt: skip
+_BODY_PARTS = {
+    "eye": "eye", "eyes": "eye", "ear": "ear", "ears": "ear", "hand": "hand", "hands": "hand",
+    "foot": "foot", "feet": "foot", "head": "head", "face": "face", "knee": "knee", "knees": "knee",
+    "hearing": "hearing", "shin": "shin", "shins": "shin", "elbow": "elbow", "elbows": "elbow",
+}  # fmt: skip
+_PACKING_VERBS = frozenset({"pack", "packing", "load", "loading"})
+_EVERYTHING = frozenset({"everything", "all", "stuff", "things"})
+_INTO = frozenset({"into", "in", "inside"})
+
+
 def _where_request(tokens: list[str], index: int) -> int:
     """Length of a "where did I put" request at ``index`` ("where", an auxiliary, subject words and
     a placing verb), 0 when there is none."""
@@ -831,6 +899,23 @@ def _lost_after(tokens: list[str], end: int) -> bool:
     while position < len(tokens) and tokens[position] in _COPULAS:
         position += 1
     return position > end and position < len(tokens) and tokens[position] in _LOST_STATES
+
+
+_ARRIVAL_STATES = frozenset({"arrived", "came", "delivered", "waiting", "dropped"})
+_RECIPIENTS = frozenset({"me", "us", "you", "him", "her", "them"})
+
+
+def _delivered_after(tokens: list[str], end: int) -> bool:
+    """True when the words after a noun phrase say it was delivered to the speaker or the robot's user:
+    "a parcel *arrived for me*", "the package *was delivered*" (someone is to collect it)."""
+    position = end
+    while position < len(tokens) and tokens[position] in _COPULAS | {"finally", "already", "only"}:
+        position += 1
+    if position >= len(tokens) or tokens[position] not in _ARRIVAL_STATES:
+        return False
+    following = tokens[position + 1 : position + 3]
+    addressed = len(following) == 2 and following[0] == "for" and following[1] in _RECIPIENTS
+    return tokens[position] == "delivered" or addressed
 
 
 def _depleted_before(tokens: list[str], start: int) -> bool:
@@ -898,10 +983,21 @@ def _is_state_request(found: list[tuple[ItemRequest, tuple[int, int]]]) -> bool:
     )
 
 
+# A preposition that ends a purpose ("something to cook *on*") closes its verb phrase.
+_STRANDED = frozenset({"on", "with", "in", "into", "onto", "under", "off", "out", "at", "from"})
+
+
 def _starts_next_item(tokens: list[str], chunk_start: int) -> bool:
-    """True when the chunk at ``chunk_start`` is a listed item: after a comma, or "and something"."""
+    """True when the chunk at ``chunk_start`` is a listed item: after a comma, "and something", or a
+    noun phrase after a purpose that ended with its preposition ("the thing to cook on and *some
+    wood*"; not "something to measure the pipe and the wall")."""
     before = tokens[max(0, chunk_start - 2) : chunk_start]
-    return "," in before or (chunk_start < len(tokens) and tokens[chunk_start] in INDEFINITE)
+    if "," in before or (chunk_start < len(tokens) and tokens[chunk_start] in INDEFINITE):
+        return True
+    opens_phrase = chunk_start < len(tokens) and (
+        tokens[chunk_start] in _ARTICLES or parse_count(tokens[chunk_start]) is not None
+    )
+    return len(before) == 2 and before[0] in _STRANDED and opens_phrase
 
 
 _ARTICLES = frozenset({"a", "an", "the", "some", "any", "my", "his", "her", "their", "our", "your", "its"})

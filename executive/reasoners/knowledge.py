@@ -336,7 +336,10 @@ class LexicalIndex:
         return self._idf.get(word_stem, 0.0)
 
     def scores(
-        self, query: Sequence[tuple[str, float]], verbs: Sequence[tuple[str, float]] = ()
+        self,
+        query: Sequence[tuple[str, float]],
+        verbs: Sequence[tuple[str, float]] = (),
+        patients: frozenset[str] = frozenset(),
     ) -> npt.NDArray[np.float64]:
         """Per vocabulary name (in vocabulary order), unitless, >= 0.
 
@@ -344,6 +347,9 @@ class LexicalIndex:
             query: ``(stem, weight)`` terms; each adds ``weight * idf(stem)`` to the names that have
                 the stem in a surface, ``use_weight`` times that to those with it only in their use.
             verbs: ``(stem, weight)`` purpose verbs; full value only for a derived name word.
+            patients: stems of the objects acted on ("coffee" in "keeps coffee hot"): a name that
+                contains one is named for what it holds or works on, not for the purpose, so the
+                stem counts there only ``use_weight`` ("coffee mug" gains no more than from its use).
 
         Each distinct stem counts once, at its largest weight (a verb term wins over a plain one).
         """
@@ -361,8 +367,9 @@ class LexicalIndex:
                 if rows is None:
                     continue
                 value = weight * self._idf[word]
+                full = word not in patients
                 for row in rows:
-                    scores[row] += value if word in named[row] else value * self.use_weight
+                    scores[row] += value if full and word in named[row] else value * self.use_weight
         return scores
 
 

@@ -279,7 +279,7 @@ contexts:
       - {name: first aid kit, is_a: [kit, medical supplies, bandage]}
 
   - name: fire
-    cues: [fire, flames, burning, smoke]
+    cues: [fire, flames, burning, smoke, alight, ablaze, on fire, caught fire, blaze]
     phrases:
       - "there is a fire in the kitchen"
       - "something is burning and there is smoke"
@@ -461,6 +461,7 @@ contexts:
       - {name: sleeping bag, is_a: [bag, blanket]}
       - {name: flashlight, is_a: [light, lamp]}
       - {name: lantern, is_a: [light, lamp], default: false}
+      - {name: camping stove, is_a: [stove, cooker], default: false}
 
   - name: power outage
     cues: [power outage, blackout, power cut, no electricity, lights went out]
@@ -736,6 +737,48 @@ contexts:
       - {name: scissors, is_a: [tool]}
       - {name: glue, is_a: [adhesive]}
 
+  - name: packed lunch
+    cues: [lunch break, packed lunch]
+    phrases:
+      - "taking a packed lunch to work"
+      - "eating lunch at work during the break"
+      - "a drink and a sandwich to take along for lunch"
+    objects:
+      # Away from a kitchen, a hot drink is kept in its flask: that is what to look for.
+      - {name: thermos, is_a: [flask, hot drink, warm drink]}
+      - {name: lunch box, is_a: [box, container]}
+
+  - name: campfire
+    cues: [campfire, bonfire, fire pit, camp fire]
+    phrases:
+      - "light a campfire in the evening"
+      - "sitting around the bonfire"
+      - "build a fire in the fire pit"
+    objects:
+      - {name: firewood, is_a: [wood, logs, fuel]}
+
+  - name: hot work
+    cues: [welding, weld, welder, hot work]
+    phrases:
+      - "welding steel parts in the workshop"
+      - "cutting metal with a torch that throws sparks"
+      - "a welder is about to start work"
+    objects:
+      - {name: welding mask, is_a: [mask, helmet, face shield, visor], attributes: [dark visor], avoid: [hard hat, face shield]}
+      - {name: fire extinguisher, is_a: [extinguisher], default: false}
+
+  - name: industrial site
+    cues: [construction site, building site, work site, worksite, job site, site tour, site visit, factory floor, hard hat area]
+    phrases:
+      - "walking around a construction site with heavy machinery"
+      - "a safety tour of the factory floor"
+      - "visiting an industrial plant where protective equipment is required"
+    objects:
+      - {name: hard hat, is_a: [helmet, hat, headgear], avoid: [bike helmet, helmet], wear: true}
+      - {name: safety vest, is_a: [vest], wear: true}
+      - {name: safety goggles, is_a: [goggles, glasses], avoid: [sunglasses], wear: true, default: false}
+      - {name: work gloves, is_a: [gloves], avoid: [rubber gloves, winter gloves], wear: true, default: false}
+
 # uses: what an object is for, in a few plain words (general commonsense, written for a broad part
 #   of the vocabulary at once, not for any evaluation set). The reasoner embeds "NAME: USE" so a
 #   purpose ("something to cut paper with") can be matched to the object that serves it.
@@ -805,7 +848,7 @@ uses:
   running shoes: "shoes for jogging and running"
   sandals: "open shoes for hot weather"
   flip flops: "light sandals for the beach or pool"
-  slippers: "soft warm shoes worn indoors at home"
+  slippers: "soft, warm and cosy shoes for the feet, worn indoors at home"
   ice skates: "skate on ice"
   roller skates: "skate on wheels"
   cleats: "shoes with studs for playing football"
@@ -818,7 +861,7 @@ uses:
   wallet: "carries money and cards"
   purse: "small bag for money and personal things"
   handbag: "bag to carry personal things"
-  backpack: "bag carried on the back to carry your things"
+  backpack: "bag carried on the back to carry your things, books and school supplies"
   briefcase: "case to carry documents to work"
   suitcase: "luggage to pack clothes for a trip"
   duffel bag: "large bag to carry sports gear or clothes"
@@ -884,11 +927,11 @@ uses:
   heating pad: "warm sore muscles"
   crutches: "support walking with an injured leg"
   wheelchair: "move around when you cannot walk"
-  walking cane: "stick to lean on for support while walking"
+  walking cane: "walking aid: a stick to lean on for support while walking"
   inhaler: "relieve asthma"
   eye drops: "soothe dry eyes"
   face shield: "protect the face from splashes and sparks"
-  fire extinguisher: "spray to put out a fire"
+  fire extinguisher: "spray to put out a fire or flames"
   fire blanket: "smother a small fire"
   smoke detector: "warn of smoke and fire"
   emergency kit: "supplies for an emergency"
@@ -896,12 +939,13 @@ uses:
   flashlight: "handheld light to see in the dark"
   headlamp: "light worn on the head to see in the dark"
   lantern: "portable light for camping"
+  firewood: "logs of dry wood to burn in a campfire, a stove or a fireplace"
   candle: "gives soft light and a cosy mood"
   matches: "light a fire or a candle"
   lighter: "light a flame"
   batteries: "power small devices"
-  life jacket: "keeps you afloat in the water"
-  safety vest: "bright reflective vest that makes you visible"
+  life jacket: "keeps you afloat and safe if the boat tips over or capsizes, or you fall into the water"
+  safety vest: "bright reflective high-visibility vest that makes the wearer visible to drivers and traffic"
   # kitchen
   refrigerator: "keep food cold and fresh"
   freezer: "keep food frozen"
@@ -1067,8 +1111,8 @@ uses:
   saw: "cut wood"
   hacksaw: "cut metal"
   chainsaw: "cut down trees and logs"
-  power drill: "drill holes and drive screws"
-  drill bits: "fit a drill to bore holes"
+  power drill: "drill or bore holes in walls and wood, and drive screws"
+  drill bits: "spare cutting tips fitted into a power drill"
   sander: "smooth wood"
   chisel: "carve wood"
   utility knife: "cut cardboard and open boxes"
@@ -1135,7 +1179,7 @@ uses:
   bicycle pump: "inflate a flat bicycle tyre"
   car jack: "lift the car to change a wheel"
   jumper cables: "start a car with a dead battery"
-  traffic cone: "mark off a road hazard"
+  traffic cone: "mark off a road hazard or an area to keep vehicles and people out"
   boat: "travel on water"
   kayak: "paddle on a river"
   canoe: "paddle across a lake"
@@ -1143,6 +1187,7 @@ uses:
   oar: "row a boat"
   forklift: "lift heavy pallets in a warehouse"
   pallet: "stack goods for a forklift"
+  pallet jack: "hand truck that lifts and moves pallets around a warehouse"
   shopping cart: "carry groceries in a shop"
   stroller: "push a baby around"
   car seat: "keep a child safe in the car"
@@ -1173,9 +1218,8 @@ uses:
   dictionary: "look up words"
   magazine: "read articles"
   newspaper: "read the news"
-  map: "find the way and plan a route"
+  map: "shows the trails and routes of an area; find the way and plan a route"
   diary: "write private thoughts"
-  school bag: "carry books to school"
   pencil case: "carry pens and pencils"
   protractor: "measure angles"
   compass: "draw circles"
@@ -1195,7 +1239,7 @@ uses:
   microscope: "see tiny things"
   magnifying glass: "make small print look bigger"
   walkie-talkie: "talk by radio over a short distance"
-  radio: "listen to broadcasts and talk to others over the air"
+  radio: "two-way radio to call people far away, a team or rescuers, and talk to them; also plays broadcasts"
   safe: "lock away valuables"
   # sports and leisure
   ball: "throw, kick and play"
@@ -1248,7 +1292,7 @@ uses:
   rattle: "toy that soothes and amuses a baby"
   # industrial and outdoor structures
   pipe: "carry water, gas or oil"
-  valve: "open and close the flow in a pipe"
+  valve: "controls the flow of water, gas or steam in a pipe: opens it or shuts it off"
   gas cylinder: "store pressurised gas"
   fuel can: "carry petrol to refuel an engine"
   fuse box: "switch the electricity circuits"
@@ -1262,6 +1306,7 @@ uses:
   bicycle rack: "park bicycles"
   # containers and household goods
   box: "pack and store things"
+  package: "a parcel delivered by post or courier"
   basket: "carry and hold things"
   jar: "store food"
   bottle: "hold a drink"

@@ -156,3 +156,23 @@ STOP_WORDS = frozenset(
 def content_stems(words: list[str] | tuple[str, ...]) -> list[str]:
     """Stems of the content words of ``words`` (function and request words dropped), in order."""
     return [stem(word) for word in words if word not in STOP_WORDS and not word.isdigit() and len(word) > 1]
+
+
+# Idioms whose meaning MiniLM misses, in plain words: (pattern, replacement), applied in order.
+_IDIOMS: tuple[tuple[re.Pattern[str], str], ...] = tuple(
+    (re.compile(pattern), replacement)
+    for pattern, replacement in (
+        # "easy for drivers to see", "easier to spot": high visibility.
+        (r"\beas(?:y|ier|ily) for ((?:[a-z']+ )?[a-z']+) to (?:see|spot|notice)\b", r"highly visible to \1"),
+        (r"\beas(?:y|ier|ily) to (?:see|spot|notice)\b", "highly visible"),
+        (r"\b(?:stand out|be seen) (?:to|by) ", "be highly visible to "),
+    )
+)
+
+
+def plain_words(text: str) -> str:
+    """``text`` with idioms spelled out (``"easy for drivers to see"`` -> ``"highly visible"``), for
+    embedding; lower case expected, anything else is left as it is."""
+    for pattern, replacement in _IDIOMS:
+        text = pattern.sub(replacement, text)
+    return text

@@ -15,6 +15,7 @@ from executive.reasoner_eval import (
     EvalSetError,
     ExpectedTarget,
     SetReport,
+    evaluate,
     format_report,
     load_cases,
     score_case,
@@ -150,3 +151,22 @@ def test_the_command_prints_both_sets_and_writes_json(
     assert "[seen] target-set accuracy" in printed and "decomposition latency" in printed
     data = json.loads(out.read_text())
     assert data["seen"]["n"] >= 40 and 0.0 <= data["seen"]["accuracy"] <= 1.0
+
+
+class _FailingReasoner:
+    """Raises on every instruction, naming it in the error (as the embedded reasoner does)."""
+
+    def decompose(self, instruction: str, memory: object, *, feedback: str | None = None) -> Plan:
+        raise ValueError(f"no target found in instruction {instruction!r}")
+
+
+@pytest.mark.parametrize(("set_name", "shown"), [("dev2", True), ("blind2", False)])
+def test_a_failing_reasoner_is_scored_and_a_held_out_instruction_never_logged(
+    caplog: pytest.LogCaptureFixture, set_name: str, shown: bool
+) -> None:
+    case = EvalCase("bring the secret thing", "implicit", (ExpectedTarget("umbrella"),))
+    with caplog.at_level("WARNING"):
+        report = evaluate(_FailingReasoner(), [case], set_name, default_knowledge().vocabulary)  # type: ignore[arg-type]
+    assert report.accuracy == 0.0 and not report.results[0].correct
+    assert ("secret thing" in caplog.text) is shown
+    assert "decompose failed" in caplog.text

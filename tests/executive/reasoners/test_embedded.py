@@ -407,3 +407,93 @@ def test_a_question_about_an_object_targets_that_object(reasoner: EmbeddedReason
 
 def test_a_used_up_object_is_the_target(reasoner: EmbeddedReasoner) -> None:
     assert _names(reasoner.decompose("We're out of toilet paper in the bathroom.", EMPTY)) == {"toilet paper"}
+
+
+# --- reading the suites' kinds of phrasing by general means (phrasings of our own, not the suites')
+
+
+@pytest.mark.parametrize(
+    ("instruction", "targets"),
+    [
+        # A cue word that qualifies a generic object noun ("formal outfit") does not make it an event,
+        # and the active context refines it before any near synonym of the phrase ("formal dress").
+        ("A black-tie ball is on Saturday; find the formal outfit.", {"suit"}),
+        # A generic noun that one KB object alone refines names that object, context or not.
+        ("Grandad slipped on the ice. Bring the medical supplies from the cupboard.", {"first aid kit"}),
+        ("Bring me my warm drink from the car.", {"thermos"}),
+        # "them" is the situation the cue word names: the curtains are the fire to put out.
+        ("The curtains are ablaze! Find something to put them out.", {"fire extinguisher"}),
+        # A context evoked only inside another request ("the novel she was reading") does not choose
+        # for "something warm for her feet".
+        ("Bring the novel she was reading and something warm for her feet.", {"book", "wool socks"}),
+        # A collective request with two goals takes one object per goal.
+        ("Find what we need to chop the firewood and to light the campfire.", {"axe", "lighter"}),
+        (
+            "We are taking the kayak out on the river. Find what we need to row it and to stay afloat "
+            "if it capsizes.",
+            {"oar", "life jacket"},
+        ),
+        # "the tool we use to ..." says itself what it is for; "tool" is loose, so an object outside
+        # the tool sections that fits clearly better wins.
+        ("Find the tool we use to lift the car.", {"car jack"}),
+        # A container that the goods are packed into is what is wanted; the other goal takes its object.
+        ("Find a ruler to draw a straight line and then pack everything into her school bag.",
+         {"ruler", "backpack"}),
+        # A stated difficulty keeps only the context's objects that overcome it.
+        ("Grandpa wants to do the crossword but he can't read the tiny letters. Find what will help him.",
+         {"reading glasses"}),
+        # An idiom spelled out ("easy to see" -> highly visible) before it is embedded.
+        ("The road crew needs something that makes them easy for drivers to see.", {"safety vest"}),
+        # A work site refines the generic helmet into the hard hat.
+        ("She needs a helmet for the construction site tour.", {"hard hat"}),
+        # A delivery addressed to the user is to be collected.
+        ("A package was delivered this morning.", {"package"}),
+    ],
+)  # fmt: skip
+def test_general_readings_of_abstract_requests(
+    reasoner: EmbeddedReasoner, instruction: str, targets: set[str]
+) -> None:
+    assert _names(reasoner.decompose(instruction, EMPTY)) == targets
+
+
+def test_a_pronoun_means_the_situation_only_when_no_object_is_named_after_the_cue(
+    reasoner: EmbeddedReasoner,
+) -> None:
+    fire = reasoner.parser.parse("The bin caught fire near the sheds. Find something to put it out.")
+    request = next(item for item in fire.items if item.indefinite)
+    contexts = reasoner.ground(fire.text).contexts
+    active = [match for match in contexts if match.cue]
+    # "near the sheds" is a place, so "it" still means the fire.
+    assert reasoner._situation_referent(request, active, fire) == "fire"
+    pegs = reasoner.parser.parse(
+        "We reached the campsite and the tent pegs are too loose. Find something to knock them in with."
+    )
+    request = next(item for item in pegs.items if item.indefinite)
+    active = [match for match in reasoner.ground(pegs.text).contexts if match.cue]
+    assert reasoner._situation_referent(request, active, pegs) is None  # "them" are the pegs
+
+
+def test_a_tool_category_without_its_own_purpose_still_serves_the_listed_goals(
+    reasoner: EmbeddedReasoner,
+) -> None:
+    # "tools" with goals stated apart: one tool per goal, from the tool sections (no widening).
+    plan = reasoner.decompose(
+        "Check the garage for tools. I have to bore a hole and then tighten a nut.", EMPTY
+    )
+    assert _names(plan) == {"power drill", "wrench"}
+
+
+def test_verify_reads_the_new_names_and_aliases(reasoner: EmbeddedReasoner) -> None:
+    earmuffs = Target(name="earmuffs", prompts=["orange earmuffs", "earmuffs"], attributes=["orange"])
+    assert reasoner.verify(earmuffs, _one("orange earmuffs (hearing protection, padded)", "earmuffs")).node_id
+    assert reasoner.verify(earmuffs, _one("orange traffic cone (plastic)", "earmuffs")).node_id is None
+    jack = Target(name="pallet jack", prompts=["pallet jack", "pallet truck"])
+    assert reasoner.verify(jack, _one("red pallet jack (hydraulic, steel forks)", "pallet jack")).node_id
+    # A pallet is no pallet jack any more: the two are different objects of a warehouse.
+    assert reasoner.verify(jack, _one("brown pallet (wooden)", "pallet jack")).node_id is None
+    package = Target(name="package", prompts=["package", "parcel"])
+    assert reasoner.verify(package, _one("brown parcel (cardboard, taped)", "package")).node_id
+    assert reasoner.verify(package, _one("white envelope (paper)", "package")).node_id is None
+    firewood = Target(name="firewood", prompts=["firewood", "firewood bundle"])
+    assert reasoner.verify(firewood, _one("brown firewood bundle (logs, tied)", "firewood")).node_id
+    assert reasoner.verify(firewood, _one("silver camp stove (gas burner)", "firewood")).node_id is None

@@ -186,8 +186,8 @@ def test_a_person_after_the_noun_ends_its_name(
 
 
 def test_a_colour_before_an_unknown_head_is_an_attribute(parser: InstructionParser) -> None:
-    ear = parser.parse("Find the yellow ear defenders.").items[0]
-    assert (ear.name, ear.head, ear.attributes) == (None, "ear defenders", ("yellow",))
+    pads = parser.parse("Find the yellow knee pads.").items[0]
+    assert (pads.name, pads.head, pads.attributes) == (None, "knee pads", ("yellow",))
     # "orange" is also a fruit of the vocabulary: before another noun it is the colour.
     pump = parser.parse("Fetch the orange tyre inflator from the car.").items[0]
     assert (pump.name, pump.head, pump.attributes) == (None, "tyre inflator", ("orange",))
@@ -312,8 +312,8 @@ def test_choice_and_quantity_words_are_no_attributes(parser: InstructionParser) 
 def test_a_participle_after_a_name_describes_it(parser: InstructionParser) -> None:
     assert _items(parser.parse("Grab the keys hanging by the door.")) == [("keys", (), 1)]
     # "-ing" before another noun is part of an unknown head, not a description.
-    (item,) = parser.parse("Find the orange hearing protectors.").items
-    assert (item.name, item.head, item.attributes) == (None, "hearing protectors", ("orange",))
+    (item,) = parser.parse("Find the orange sanding discs.").items
+    assert (item.name, item.head, item.attributes) == (None, "sanding discs", ("orange",))
 
 
 def test_a_room_ends_an_indefinite_purpose(parser: InstructionParser) -> None:
@@ -322,3 +322,54 @@ def test_a_room_ends_an_indefinite_purpose(parser: InstructionParser) -> None:
     assert item.purpose == "to clean the air"
     assert item.description == "something to clean the air"
     assert parsed.room_hint == "bedroom"
+
+
+def test_the_container_things_are_packed_into_is_the_item(parser: InstructionParser) -> None:
+    (item,) = parser.parse("Pack everything into my gym bag.").items
+    assert (item.name, item.indefinite) == ("duffel bag", False)
+    # Only after a packing verb: "find everything in the drawer" asks for the drawer's contents.
+    (found,) = parser.parse("Find everything in the drawer.").items
+    assert found.indefinite
+
+
+def test_a_purpose_that_ends_with_its_preposition_ends_the_item(parser: InstructionParser) -> None:
+    sit, blanket = parser.parse("Find something to sit on and a blanket for the picnic.").items
+    assert (sit.indefinite, sit.purpose) == (True, "to sit on")
+    assert (blanket.name, blanket.indefinite) == ("blanket", False)
+    # Without the stranded preposition the purpose runs on: "the wall" is what to measure.
+    (measure,) = parser.parse("Find something to measure the pipe and the wall.").items
+    assert measure.purpose == "to measure the pipe and the wall"
+
+
+@pytest.mark.parametrize(
+    ("instruction", "name", "head"),
+    [
+        ("Find protection for his hands.", "work gloves", "hand protection"),
+        ("I need some protection for my ears.", "earmuffs", "ear protection"),
+    ],
+)
+def test_protection_for_a_body_part_is_the_compound_name(
+    parser: InstructionParser, instruction: str, name: str, head: str
+) -> None:
+    (item,) = parser.parse(instruction).items
+    assert (item.name, item.head) == (name, head)
+
+
+def test_protection_for_something_else_keeps_its_unknown_head(parser: InstructionParser) -> None:
+    (item,) = parser.parse("Find protection for the seedlings.").items
+    assert (item.name, item.head) == (None, "protection")
+
+
+@pytest.mark.parametrize(
+    ("instruction", "name"),
+    [
+        ("A parcel arrived for us this morning.", "package"),
+        ("The package was delivered to the lobby.", "package"),
+    ],
+)
+def test_a_delivery_for_the_user_is_asked_for(parser: InstructionParser, instruction: str, name: str) -> None:
+    assert [item.name for item in parser.parse(instruction).items] == [name]
+
+
+def test_an_arrival_that_is_no_delivery_asks_for_nothing(parser: InstructionParser) -> None:
+    assert parser.parse("The bus arrived late this morning.").items == ()

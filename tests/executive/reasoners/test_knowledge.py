@@ -294,3 +294,60 @@ def test_food_is_its_own_section_apart_from_kitchen_instruments(kb: KnowledgeBas
     assert kb.vocabulary.sections["bread"] == "food and drink"
     assert kb.vocabulary.sections["water"] == "food and drink"
     assert kb.vocabulary.sections["whisk"] == "kitchen"
+
+
+def test_lexical_index_counts_what_is_acted_on_in_a_name_like_a_use_word() -> None:
+    vocabulary = Vocabulary.from_lines(["coffee mug", "thermos", "kettle", "teapot"])
+    uses = {"thermos": "keeps coffee or tea hot for hours"}
+    index = LexicalIndex(KnowledgeBase(vocabulary, (), (), uses), use_weight=0.6)
+    coffee = stem("coffee")
+    plain = dict(zip(index.names, index.scores([(coffee, 1.0)]), strict=True))
+    assert plain["coffee mug"] > plain["thermos"] > 0.0  # a name word counts in full ...
+    acted_on = index.scores([(coffee, 1.0)], patients=frozenset({coffee}))
+    scores = dict(zip(index.names, acted_on, strict=True))
+    # ... unless it is what the request acts on ("keeps *coffee* hot"): then it is one use word.
+    assert scores["coffee mug"] == pytest.approx(scores["thermos"]) == pytest.approx(0.6 * index.idf(coffee))
+
+
+@pytest.mark.parametrize(
+    ("surface", "canonical"),
+    [
+        ("walking aid", "walking cane"),
+        ("soft toy", "teddy bear"),
+        ("parcel", "package"),
+        ("hearing protectors", "earmuffs"),
+        ("welding helmet", "welding mask"),
+        ("school bag", "backpack"),
+        ("camp stove", "camping stove"),
+        ("firewood bundle", "firewood"),
+        ("trail map", "map"),
+        ("novel", "book"),
+        ("eye protection", "safety goggles"),
+        ("pallet truck", "pallet jack"),
+    ],
+)
+def test_common_names_of_objects_are_aliases(kb: KnowledgeBase, surface: str, canonical: str) -> None:
+    assert kb.vocabulary.lookup(surface) == canonical
+
+
+def test_a_pallet_jack_is_not_a_pallet(kb: KnowledgeBase) -> None:
+    assert kb.vocabulary.lookup("pallet jack") != kb.vocabulary.lookup("pallet")
+
+
+@pytest.mark.parametrize(
+    ("context", "objects"),
+    [
+        ("campfire", {"firewood"}),
+        ("hot work", {"welding mask"}),
+        ("industrial site", {"hard hat", "safety vest"}),
+        ("packed lunch", {"thermos", "lunch box"}),
+    ],
+)
+def test_work_and_outdoor_context_defaults(kb: KnowledgeBase, context: str, objects: set[str]) -> None:
+    assert {obj.name for obj in kb.context(context).defaults} == objects
+
+
+def test_a_work_site_refines_generic_protective_gear(kb: KnowledgeBase) -> None:
+    site = {obj.name: obj for obj in kb.context("industrial site").objects}
+    assert "helmet" in site["hard hat"].is_a and "gloves" in site["work gloves"].is_a
+    assert ("medical", "supply") in kb.generics("first aid kit")

@@ -6,7 +6,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from executive.reasoners.text import content_stems, key_of, parse_count, singular, stem, tokenize
+from executive.reasoners.text import content_stems, key_of, parse_count, plain_words, singular, stem, tokenize
 
 
 def test_tokenize_keeps_inner_apostrophes_and_hyphens() -> None:
@@ -108,3 +108,19 @@ def test_stem_is_deterministic_and_never_longer(word: str) -> None:
 
 def test_a_dozen_is_a_count() -> None:
     assert parse_count("dozen") == 12
+
+
+@pytest.mark.parametrize(
+    ("text", "plain"),
+    [
+        (
+            "something that makes him easy for drivers to see",
+            "something that makes him highly visible to drivers",
+        ),
+        ("a jacket that is easier to spot at night", "a jacket that is highly visible at night"),
+        ("so she can be seen by cyclists", "so she can be highly visible to cyclists"),
+        ("something to see the stars with", "something to see the stars with"),
+    ],
+)
+def test_plain_words_spells_out_idioms(text: str, plain: str) -> None:
+    assert plain_words(text) == plain
