@@ -10,7 +10,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from py_trees.common import Status
 
-from memory.scene_graph import ObjectNode
+from memory.scene_graph import ObjectNode, ObjectStatus
 from skills.instances import RetireReason
 from skills.verification import (
     CandidateView,
@@ -90,7 +90,12 @@ class VerifyTarget(MissionBehaviour):
         self.clear(self.ctx.keys.verified)
         k = self.params.top_k
         nodes = symbolic_filter(semantic.graph, self.target, k if self.ready is None else 4 * k)
-        self._nodes = [n for n in nodes if self.ready is None or self.ready(n)][:k]
+        self._submit([n for n in nodes if self.ready is None or self.ready(n)][:k])
+
+    def _submit(self, nodes: list[ObjectNode]) -> None:
+        """Start the verifier call on ``nodes`` (none: the leaf will fail)."""
+        semantic = self.ctx.need_semantic()
+        self._nodes = nodes
         self._future = None
         self._started = self.ctx.clock.now()
         if not self._nodes:
@@ -177,3 +182,52 @@ class VerifyTarget(MissionBehaviour):
         for point in pool.active():
             if np.hypot(point.xy[0] - xy[0], point.xy[1] - xy[1]) <= self.params.retire_radius_m:
                 pool.retire(point.id, reason)
+
+
+class ConfirmTarget(VerifyTarget):
+    """Re-verify the verified node from close by, before it is reported.
+
+    A node can be verified on a strong detection alone, from afar, with no caption yet (the
+    detector took a blue backpack for a "medical kit"). Standing by it, the cameras caption it:
+    when the node has a caption now that it was not verified on, the verifier is asked again
+    about that node alone. SUCCESS when it still matches (or there is nothing new to judge);
+    FAILURE, the node rejected for the target, when the caption says it is something else.
+    """
+
+    def __init__(
+        self,
+        ctx: MissionContext,
+        target: TargetLike,
+        verifier: VerifierFn,
+        params: VerifyTargetParams | None = None,
+        name: str | None = None,
+    ) -> None:
+        super().__init__(ctx, target, verifier, params, name=name or f"ConfirmTarget:{target.name}")
+        self._nothing_new = False
+
+    def initialise(self) -> None:
+        """Ask again when the verified node has a caption it was not verified on."""
+        result: VerificationResult | None = self.read(self.ctx.keys.verified)
+        graph = self.ctx.need_semantic().graph
+        node = graph.object(result.node_id) if result is not None and result.node_id else None
+        judged = "" if result is None else _judged_caption(result)
+        if node is None or not node.caption or node.caption == judged:
+            self._nothing_new = True
+            self._nodes, self._future = [], None
+            return
+        self._nothing_new = False
+        self.clear(self.ctx.keys.verified)
+        # Judged afresh: a candidate again until the verifier answers (verified, or rejected).
+        self._submit([graph.set_status(node.node_id, ObjectStatus.CANDIDATE)])
+
+    def update(self) -> Status:
+        """SUCCESS at once when there is nothing new; else as VerifyTarget."""
+        if self._nothing_new:
+            self.feedback_message = "nothing new to confirm"
+            return Status.SUCCESS
+        return super().update()
+
+
+def _judged_caption(result: VerificationResult) -> str:
+    """The caption the verified node was judged on (``""``: none, a detection alone)."""
+    return next((view.caption for view in result.candidates if view.node_id == result.node_id), "")

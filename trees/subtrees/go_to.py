@@ -29,7 +29,7 @@ from trees.actions.compute_path_to_goal import ComputePathToGoal
 from trees.actions.follow_path import FollowPath, FollowPathParams
 from trees.actions.report_target import ReportTarget
 from trees.actions.select_approach_goal import SelectApproachGoal
-from trees.actions.verify_target import VerifierFn, VerifyTarget, VerifyTargetParams
+from trees.actions.verify_target import ConfirmTarget, VerifierFn, VerifyTarget, VerifyTargetParams
 from trees.conditions.is_path_clear import IsPathClear
 from trees.context import MissionContext
 from trees.subtrees.recovery import RecoverWhenStuck, RecoveryParams
@@ -67,6 +67,7 @@ def build_go_to(
             SelectApproachGoal(ctx),
             ComputePathToGoal(ctx),
             approach,
+            ConfirmTarget(ctx, target, verifier, verify_params),
             ReportTarget(ctx, target.name),
         ],
     )

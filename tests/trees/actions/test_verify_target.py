@@ -17,7 +17,7 @@ from skills.instances import InstancePool, RetireReason
 from skills.perception import Detection, DetectionRegion
 from skills.scoring import VLScoreBook
 from skills.verification import TargetQuery, VerificationOutcome, VerifierAnswer
-from trees.actions.verify_target import VerifyTarget, VerifyTargetParams
+from trees.actions.verify_target import ConfirmTarget, VerifyTarget, VerifyTargetParams
 from trees.fakes import tick_and_advance
 from trees.semantic import SemanticMemory
 
@@ -334,3 +334,55 @@ def test_sim_latency_counts_whole_tick_periods_despite_float_sums(make_ctx) -> N
     )
     # Ten 0.1 s ticks sum to 0.9999999999999999 s of mission time: the eleventh tick still applies it.
     assert _run(leaf, ctx, 11, dt=0.1) == [Status.RUNNING] * 10 + [Status.SUCCESS]
+
+
+# ------------------------------------------------------------------------------- ConfirmTarget
+
+
+def _verify_uncaptioned_obj_3(ctx):
+    """obj_3 is verified on its detection alone (no caption yet); returns the events so far."""
+    leaf = VerifyTarget(
+        ctx, UMBRELLA, RecordingVerifier(_answer("obj_3", {"obj_1": 0.1, "obj_2": 0.1, "obj_3": 0.9}))
+    )
+    assert _run(leaf, ctx, 1) == [Status.SUCCESS]
+    assert _verified(ctx).node_id == "obj_3"
+
+
+def _caption_close_up(semantic, caption):
+    close = Detection(
+        "umbrella", 0.6, (0, 0, 4, 4), 400, (2.0, 6.0, 0.5), 1.0, DetectionRegion(0.0, 0.1, 0.6), "front", 5.0,
+        caption=caption,
+    )  # fmt: skip
+    assert semantic.graph.integrate([close], Pose2D(2.0, 5.0, 1.57)) == ["obj_3"]
+
+
+def test_confirm_rejects_a_node_whose_close_up_caption_names_something_else(make_ctx) -> None:
+    ctx, semantic, _ = _setup(make_ctx)
+    _verify_uncaptioned_obj_3(ctx)
+    _caption_close_up(semantic, "royalblue backpack (nylon, zip), about 0.45 m tall")
+    verifier = RecordingVerifier(VerifierAnswer(None, {"obj_3": 0.1}, "the caption names backpack"))
+    leaf = ConfirmTarget(ctx, UMBRELLA, verifier)
+    assert leaf.name == "ConfirmTarget:umbrella"
+    assert _run(leaf, ctx, 1) == [Status.FAILURE]
+    assert verifier.shown == [["obj_3"]]  # the verified node alone
+    assert _statuses(semantic)["obj_3"] == ObjectStatus.REJECTED
+    assert _verified(ctx) is None
+
+
+def test_confirm_keeps_a_node_whose_caption_still_matches(make_ctx) -> None:
+    ctx, semantic, _ = _setup(make_ctx)
+    _verify_uncaptioned_obj_3(ctx)
+    _caption_close_up(semantic, "black folding umbrella, about 0.9 m tall")
+    verifier = RecordingVerifier(VerifierAnswer("obj_3", {"obj_3": 0.9}, "caption matches"))
+    leaf = ConfirmTarget(ctx, UMBRELLA, verifier, VerifyTargetParams(sim_latency_s=0.5))
+    assert _run(leaf, ctx, 3) == [Status.RUNNING, Status.RUNNING, Status.SUCCESS]
+    assert _verified(ctx).node_id == "obj_3" and _statuses(semantic)["obj_3"] == ObjectStatus.VERIFIED
+
+
+def test_confirm_asks_nothing_when_the_node_was_verified_on_its_caption(make_ctx) -> None:
+    ctx, _, _ = _setup(make_ctx)
+    assert _run(VerifyTarget(ctx, UMBRELLA, RecordingVerifier(_answer("obj_1"))), ctx, 1) == [Status.SUCCESS]
+    verifier = RecordingVerifier(VerifierAnswer(None, {}, "must not be asked"))
+    leaf = ConfirmTarget(ctx, UMBRELLA, verifier)
+    assert _run(leaf, ctx, 1) == [Status.SUCCESS]
+    assert verifier.shown == [] and _verified(ctx).node_id == "obj_1"

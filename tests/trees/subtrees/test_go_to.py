@@ -94,11 +94,12 @@ def test_verify_approach_and_report_tick_by_tick(make_ctx) -> None:
         "SelectApproachGoal",
         "ComputePathToGoal",
         "Approach",
+        "ConfirmTarget:umbrella",
         "ReportTarget:umbrella",
     ]
     rows = _run(ctx, root, 10)
     # 1.9 m at 1 m/s in 0.5 s ticks: within the 0.2 m tolerance on the fifth tick (t = 2 s).
-    assert rows == ["SSSR- R"] * 4 + ["SSSSS S"]
+    assert rows == ["SSSR-- R"] * 4 + ["SSSSSS S"]
     assert ctx.robot.paths_sent[0].tolist() == [[START.x, START.y], pytest.approx(list(SPOT))]
     assert [(r.target, r.node_id) for r in ctx.semantic.reports] == [("umbrella", "obj_1")]
     assert ctx.semantic.graph.object("obj_1").status == ObjectStatus.REPORTED
@@ -108,13 +109,13 @@ def test_simulated_verifier_latency_delays_the_drive(make_ctx) -> None:
     ctx = _setup(make_ctx)
     root = build_go_to(ctx, UMBRELLA, _accept, VerifyTargetParams(sim_latency_s=1.0))
     rows = _run(ctx, root, 12)
-    assert rows == ["R---- R"] * 2 + ["SSSR- R"] * 4 + ["SSSSS S"]
+    assert rows == ["R----- R"] * 2 + ["SSSR-- R"] * 4 + ["SSSSSS S"]
 
 
 def test_a_rejected_candidate_fails_the_subtree_before_moving(make_ctx) -> None:
     ctx = _setup(make_ctx)
     root = build_go_to(ctx, UMBRELLA, _reject)
-    assert _run(ctx, root, 5) == ["F---- F"]
+    assert _run(ctx, root, 5) == ["F----- F"]
     assert ctx.robot.paths_sent == [] and ctx.semantic.reports == []
     assert ctx.semantic.graph.object("obj_1").status == ObjectStatus.REJECTED
 
@@ -122,7 +123,7 @@ def test_a_rejected_candidate_fails_the_subtree_before_moving(make_ctx) -> None:
 def test_no_path_to_the_spot_fails_and_blacklists_it(make_ctx) -> None:
     ctx = _setup(make_ctx, planner=StraightLinePlanner(unreachable=[SPOT]))
     root = build_go_to(ctx, UMBRELLA, _accept)
-    assert _run(ctx, root, 5) == ["SSF-- F"]
+    assert _run(ctx, root, 5) == ["SSF--- F"]
     assert ctx.blacklist.blocked([SPOT]).tolist() == [True]
 
 
@@ -135,7 +136,7 @@ def test_an_obstacle_on_the_way_fails_the_approach_and_stops_the_robot(make_ctx)
             ctx.grid.state[10, 25] = OCCUPIED
 
     rows = _run(ctx, root, 10, before_tick=drop_a_box)
-    assert rows == ["SSSR- R"] * 2 + ["SSSF- F"]
+    assert rows == ["SSSR-- R"] * 2 + ["SSSF-- F"]
     assert ctx.robot.stops == 1 and ctx.robot.path is None
     assert ctx.semantic.reports == []
     assert ctx.robot.motions == []  # a blocked path is no stuck robot: no recovery
@@ -168,7 +169,7 @@ def test_a_stuck_approach_recovers_and_retries_a_bounded_number_of_times(make_ct
     rows = _run(ctx, root, 60)
     # Stuck 2 s after the last progress (tick 7, t = 3 s); each recovery (0.5 m back, 90 degrees)
     # and re-plan take 5 ticks, each retry is stuck again 5 ticks later; then the subtree fails.
-    assert rows == ["SSSR- R"] * (6 + 10 * recoveries) + ["SSSF- F"]
+    assert rows == ["SSSR-- R"] * (6 + 10 * recoveries) + ["SSSF-- F"]
     robot = ctx.robot
     assert robot.motions == [("back_off", 0.5), ("rotate", pytest.approx(math.pi / 2))] * recoveries
     # Every retry is re-planned from where the recovery left the robot, 0.5 m back from the glass.
@@ -191,11 +192,11 @@ def test_a_recovered_approach_goes_on_to_report(make_ctx) -> None:
 
     rows = _run(ctx, root, 60, before_tick=open_once_backed_off)
     # Recovery on ticks 7-11, the retry from 1.5 m drives the last 1.45 m on ticks 12-14.
-    assert rows == ["SSSR- R"] * 14 + ["SSSSS S"]
+    assert rows == ["SSSR-- R"] * 14 + ["SSSSSS S"]
     assert [(r.target, r.node_id) for r in ctx.semantic.reports] == [("umbrella", "obj_1")]
 
 
 def test_no_recovery_when_turned_off(make_ctx) -> None:
     ctx, _, root = _stuck_behind_glass(make_ctx, 0)
-    assert _run(ctx, root, 60) == ["SSSR- R"] * 6 + ["SSSF- F"]
+    assert _run(ctx, root, 60) == ["SSSR-- R"] * 6 + ["SSSF-- F"]
     assert ctx.robot.motions == [] and len(ctx.robot.paths_sent) == 1
