@@ -62,7 +62,7 @@ class ApproachParams:
     clearance_m: float = 0.3
     object_radius_m: float = 0.35
     sight_margin_m: float = 0.1
-    support_radius_m: float = 0.6
+    support_radius_m: float = 0.7
     seen_side_deg: float = 135.0
     support_min_height_m: float = 0.45
 
