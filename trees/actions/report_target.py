@@ -31,6 +31,8 @@ class ReportTarget(MissionBehaviour):
         report_radius_m: the farthest the robot may stand from the object to report it, metres.
         sight: the object footprint and sight margin of the line-of-sight check (default: the
             approach's footprint, no margin).
+        support_margin_m: the sight margin of a line that looks over the object's support, metres
+            (the approach's: a door jamb beside the support; the robot stops near the spot).
     """
 
     def __init__(
@@ -40,11 +42,13 @@ class ReportTarget(MissionBehaviour):
         report_radius_m: float = 1.3,
         name: str | None = None,
         sight: ApproachParams | None = None,
+        support_margin_m: float = 0.1,
     ) -> None:
         super().__init__(name or f"ReportTarget:{target_name}", ctx, reads=(ctx.keys.verified,))
         self.target_name = target_name
         self.report_radius_m = report_radius_m
         self.sight = sight or ApproachParams(sight_margin_m=0.0)
+        self.support_margin_m = support_margin_m
 
     def update(self) -> Status:
         """Report once."""
@@ -105,5 +109,5 @@ class ReportTarget(MissionBehaviour):
             return False
         # Over the support the line keeps the approach's margin from what still blocks (a door jamb
         # beside the support): the spot was chosen with it, and the robot stops near the spot.
-        over_margin = max(margin, math.ceil(ApproachParams().sight_margin_m / res - 1e-9))
+        over_margin = max(margin, math.ceil(self.support_margin_m / res - 1e-9))
         return line_of_sight(seen_over, cells[0], cells[1], footprint, over_margin)
