@@ -4,7 +4,9 @@ Workload: a random-rectangles world at 0.05 m per cell (1000^2 = 50 m square, 50
 square), explored along a random walk by a simulated 360-degree LiDAR (10 m, 1800 beams), then a
 timed stretch of the same walk: before each timed frame one more scan is integrated (untimed),
 then :meth:`skills.frontiers.FrontierMap.update` (ours) and :func:`full_frontier_mask` (peer) run
-on the same state, and the two masks are compared.
+on the same state, and the two masks are compared. The same frames time the incremental
+:meth:`~skills.frontiers.FrontierMap.clusters` (only the components next to flipped cells are
+clustered again) against a cold :func:`cluster_frontier_cells` of every cell, and compare them.
 
 The scan integration here is a plain ray march that overwrites observed cells (free along the
 beam, occupied at the hit) and reports exactly the cells whose state changed, which is the
@@ -23,7 +25,13 @@ import numpy.typing as npt
 from benchmarks.common import BenchRecord, median_ms, percentile
 from memory.occupancy import FREE, OCCUPIED, GridUpdate, OccupancyGrid
 from memory.types import Pose2D
-from skills.frontiers import FrontierMap, FrontierParams, cluster_frontier_cells, full_frontier_mask
+from skills.frontiers import (
+    FrontierCluster,
+    FrontierMap,
+    FrontierParams,
+    cluster_frontier_cells,
+    full_frontier_mask,
+)
 
 RESOLUTION_M = 0.05
 LIDAR_RANGE_M = 10.0
@@ -119,7 +127,9 @@ def bench_size(side: int, explore_frames: int, timed_frames: int, seed: int = 0)
     poses = random_walk(truth, _free_start(truth, rng), explore_frames + timed_frames, rng)
     for pose in poses[:explore_frames]:
         frontiers.update(grid, integrate_scan(grid, truth, pose), pose)
+    frontiers.clusters(grid)  # the component index the timed frames update
     ours, peer, changed_counts, identical = [], [], [], True
+    cluster_ours, cluster_cold, same_clusters = [], [], True
     for pose in poses[explore_frames:]:
         update = integrate_scan(grid, truth, pose)
         changed_counts.append(len(update.changed))
@@ -131,6 +141,14 @@ def bench_size(side: int, explore_frames: int, timed_frames: int, seed: int = 0)
         ours.append((t1 - t0) * 1000.0)
         peer.append((t2 - t1) * 1000.0)
         identical = identical and bool(np.array_equal(frontiers.mask, reference))
+        t3 = time.perf_counter()
+        incremental = frontiers.clusters(grid)
+        t4 = time.perf_counter()
+        cold = _recluster(frontiers, grid)
+        t5 = time.perf_counter()
+        cluster_ours.append((t4 - t3) * 1000.0)
+        cluster_cold.append((t5 - t4) * 1000.0)
+        same_clusters = same_clusters and _same(incremental, cold)
     cluster_ms, _ = median_ms(lambda: _recluster(frontiers, grid), repeats=3, warmup=0)
     ours_ms, peer_ms = statistics.median(ours), statistics.median(peer)
     ratio = peer_ms / ours_ms if ours_ms > 0 else float("inf")
@@ -145,6 +163,12 @@ def bench_size(side: int, explore_frames: int, timed_frames: int, seed: int = 0)
         "frontier_cells": frontiers.count,
         "clusters": len(frontiers.clusters(grid)),
         "cluster_ms": round(cluster_ms, 3),
+        "incremental_cluster_ms": round(statistics.median(cluster_ours), 3),
+        "cold_cluster_ms": round(statistics.median(cluster_cold), 3),
+        "incremental_cluster_speedup": round(
+            statistics.median(cluster_cold) / max(statistics.median(cluster_ours), 1e-9), 2
+        ),
+        "incremental_clusters_identical": same_clusters,
     }
     if side >= 5000:
         extra["goal"] = "<= 3 ms median per update and >= 20x faster than the full scan at 5000^2"
@@ -159,9 +183,17 @@ def bench_size(side: int, explore_frames: int, timed_frames: int, seed: int = 0)
     )
 
 
-def _recluster(frontiers: FrontierMap, grid: OccupancyGrid) -> None:
+def _recluster(frontiers: FrontierMap, grid: OccupancyGrid) -> list[FrontierCluster]:
     # A cold clustering (listing cells + BFS + points), not the per-version cache hit.
-    cluster_frontier_cells(frontiers.frontier_cells(), grid, frontiers.params)
+    return cluster_frontier_cells(frontiers.frontier_cells(), grid, frontiers.params)
+
+
+def _same(a: list[FrontierCluster], b: list[FrontierCluster]) -> bool:
+    """Whether two cluster lists hold the same clusters (ids, cells, points)."""
+    return len(a) == len(b) and all(
+        x.id == y.id and np.array_equal(x.cells, y.cells) and np.array_equal(x.points_rc, y.points_rc)
+        for x, y in zip(a, b, strict=True)
+    )
 
 
 def run(quick: bool = False) -> list[BenchRecord]:

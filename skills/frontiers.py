@@ -26,7 +26,7 @@ from __future__ import annotations
 
 import logging
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import numpy.typing as npt
@@ -53,6 +53,12 @@ _SPARSE_BOX_FACTOR = 64
 _EDGE_EPS = 1e-9
 # Relative tolerance of the geodesic band boundaries (float sums of cell steps).
 _BAND_EPS = 1e-9
+# More cells flipped than this since the last clustering: cluster everything again (cheaper than
+# gathering the neighbourhoods of that many cells).
+_FULL_RECLUSTER_CELLS = 200_000
+# The 3 x 3 neighbourhood offsets (the cell itself included) around a flipped cell.
+_RING_ROWS = np.repeat(np.arange(-1, 2, dtype=np.int64), 3)
+_RING_COLS = np.tile(np.arange(-1, 2, dtype=np.int64), 3)
 
 
 class FrontierError(ValueError):
@@ -263,6 +269,10 @@ class FrontierMap:
         self._tile_counts = np.zeros(self._tile_rows * self._tile_cols, dtype=np.int64)
         self._version = 0
         self._cluster_cache: tuple[tuple[object, ...], list[FrontierCluster]] | None = None
+        self._components: _ComponentIndex | None = None
+        # Flat (row * W + col) indices of the cells flipped since the last clustering.
+        self._flipped: list[IntArray] = []
+        self._flipped_count = 0
 
     @property
     def shape(self) -> tuple[int, int]:
@@ -294,6 +304,7 @@ class FrontierMap:
         tiles = self._mask.reshape(self._tile_rows, _TILE, self._tile_cols, _TILE)
         self._tile_counts = tiles.sum(axis=(1, 3)).ravel().astype(np.int64)
         self._version += 1
+        self._forget_components()
 
     def update(self, grid: OccupancyGrid, update: GridUpdate, pose: Pose2D) -> None:
         """Re-test the wedge of eq. 1 at ``pose`` and (by default) every changed cell and its neighbours.
@@ -341,13 +352,30 @@ class FrontierMap:
         return np.stack([rows[order], cols[order]], axis=1).astype(np.int64)
 
     def clusters(self, grid: OccupancyGrid) -> list[FrontierCluster]:
-        """Frontier clusters with their target points; recomputed only when the mask changed."""
+        """Frontier clusters with their target points, equal to :func:`cluster_frontier_cells` of
+        :meth:`frontier_cells`.
+
+        Cached per mask version; after a change only the components within one cell of a flipped
+        cell are clustered again (the others keep their clusters, renumbered by first cell), so the
+        cost follows the size of the change, not of the whole frontier.
+        """
         self._check_shape(grid)
         key = (self._version, grid.resolution, grid.origin, self.params)
-        if self._cluster_cache is None or self._cluster_cache[0] != key:
-            found = cluster_frontier_cells(self.frontier_cells(), grid, self.params)
-            self._cluster_cache = (key, found)
-        return self._cluster_cache[1]
+        if self._cluster_cache is not None and self._cluster_cache[0] == key:
+            return self._cluster_cache[1]
+        geometry = (grid.resolution, grid.origin, self.params)
+        index = self._components
+        if index is None or index.geometry != geometry or self._flipped_count > _FULL_RECLUSTER_CELLS:
+            index = _ComponentIndex(self._shape, geometry)
+            index.add(self.frontier_cells(), grid, self.params)
+            self._components = index
+        elif self._flipped:
+            index.recluster_around(np.concatenate(self._flipped), self.mask, grid, self.params)
+        self._flipped.clear()
+        self._flipped_count = 0
+        found = index.ordered_clusters()
+        self._cluster_cache = (key, found)
+        return found
 
     def target_points(self, grid: OccupancyGrid) -> FrontierTargets:
         """All clusters' target points as flat arrays (see :class:`FrontierTargets`)."""
@@ -425,30 +453,160 @@ class FrontierMap:
         tiles = (rows // _TILE) * self._tile_cols + cols // _TILE
         np.add.at(self._tile_counts, tiles, np.where(values, 1, -1))
         self._version += 1
+        if self._components is not None:
+            self._flipped.append(rows * self._shape[1] + cols)
+            self._flipped_count += len(rows)
+
+    def _forget_components(self) -> None:
+        """Drop the component index (the next :meth:`clusters` clusters every cell again)."""
+        self._components = None
+        self._flipped.clear()
+        self._flipped_count = 0
 
 
-def _neighbour_edges(cells: IntArray, connectivity: int) -> tuple[IntArray, IntArray, FloatArray]:
-    """Edges ``(i, j, length_cells)`` between adjacent cells of a row-major sorted ``(N, 2)`` array."""
+@dataclass
+class _Component:
+    """One connected component of frontier cells as last clustered.
+
+    Attributes:
+        cells: ``(M, 2)`` int64 ``(row, col)``, row-major.
+        first: flat index ``row * W + col`` of its first cell (orders the clusters).
+        cluster: its cluster, or None when the component is too small to keep.
+    """
+
+    cells: IntArray
+    first: int
+    cluster: FrontierCluster | None
+
+
+class _ComponentIndex:
+    """Every frontier component of a map with its cluster, and a raster of which cell is in which.
+
+    Args:
+        shape: ``(H, W)`` of the grid, cells.
+        geometry: ``(resolution, origin, params)`` the clusters were computed with.
+    """
+
+    def __init__(self, shape: tuple[int, int], geometry: tuple[object, ...]) -> None:
+        self.geometry = geometry
+        self._width = shape[1]
+        self._owner = np.full(shape, -1, dtype=np.int64)  # component id per cell, -1 for none
+        self._components: dict[int, _Component] = {}
+        self._next_id = 0
+
+    def add(self, cells: IntArray, grid: OccupancyGrid, params: FrontierParams) -> None:
+        """Cluster ``cells`` (row-major, none of them in a component yet) and index the components."""
+        component, clusters = _cluster_components(cells, grid, params)
+        if not clusters:
+            return
+        ids = self._next_id + component
+        self._owner[cells[:, 0], cells[:, 1]] = ids
+        order = np.argsort(component, kind="stable")
+        starts = np.searchsorted(component[order], np.arange(len(clusters) + 1))
+        for k, cluster in enumerate(clusters):
+            members = cells[order[starts[k] : starts[k + 1]]]
+            first = int(members[0, 0]) * self._width + int(members[0, 1])
+            self._components[self._next_id + k] = _Component(members, first, cluster)
+        self._next_id += len(clusters)
+
+    def recluster_around(
+        self, flipped: IntArray, mask: BoolArray, grid: OccupancyGrid, params: FrontierParams
+    ) -> None:
+        """Re-cluster the components within one cell of a flipped cell, with the flipped cells.
+
+        A component none of whose cells is within one cell (8-neighbourhood) of a flip kept its
+        cells and cannot have merged with anything, so its cluster stands.
+
+        Args:
+            flipped: flat ``row * W + col`` indices of the cells whose frontier status changed.
+            mask: the current ``(H, W)`` frontier mask.
+        """
+        h, w = self._owner.shape
+        rows, cols = np.divmod(np.unique(flipped), w)
+        near_r = (rows[:, None] + _RING_ROWS[None, :]).reshape(-1)
+        near_c = (cols[:, None] + _RING_COLS[None, :]).reshape(-1)
+        inside = (near_r >= 0) & (near_r < h) & (near_c >= 0) & (near_c < w)
+        owners = np.unique(self._owner[near_r[inside], near_c[inside]])
+        affected = [self._components.pop(int(k)) for k in owners[owners >= 0]]
+        parts = [rows * w + cols] + [comp.cells[:, 0] * w + comp.cells[:, 1] for comp in affected]
+        for comp in affected:
+            self._owner[comp.cells[:, 0], comp.cells[:, 1]] = -1
+        flat = np.unique(np.concatenate(parts))
+        r, c = np.divmod(flat, w)
+        keep = mask[r, c]
+        self.add(np.stack([r[keep], c[keep]], axis=1).astype(np.int64), grid, params)
+
+    def ordered_clusters(self) -> list[FrontierCluster]:
+        """The kept clusters by first cell (row-major), ``id`` set to the list index."""
+        kept = sorted((c for c in self._components.values() if c.cluster is not None), key=lambda c: c.first)
+        found: list[FrontierCluster] = []
+        for new_id, component in enumerate(kept):
+            cluster = component.cluster
+            assert cluster is not None
+            if cluster.id != new_id:
+                cluster = component.cluster = replace(cluster, id=new_id)
+            found.append(cluster)
+        return found
+
+
+@dataclass(frozen=True)
+class _Adjacency:
+    """The neighbour graph of row-major sorted cells in CSR form, every edge stored both ways.
+
+    Built straight as CSR arrays (no COO conversion, no transpose): the csgraph routines then run
+    on it as a directed graph, which on a symmetric graph gives the undirected answers.
+
+    Attributes:
+        n: number of cells (graph nodes).
+        src: ``(E,)`` source cell of each stored edge, non-decreasing.
+        dst: ``(E,)`` int32 destination cell of each stored edge.
+        steps: ``(E,)`` edge length, cells (1 or sqrt 2).
+    """
+
+    n: int
+    src: IntArray
+    dst: npt.NDArray[np.int32]
+    steps: FloatArray
+
+    def graph(self, weight: FloatArray, keep: BoolArray | None = None) -> csr_matrix:
+        """The graph with edge weights ``weight`` (per stored edge), only the ``keep`` edges if given.
+
+        ``keep`` must be symmetric (an edge kept both ways or neither) for the graph to stay so.
+        """
+        src, dst = (self.src, self.dst) if keep is None else (self.src[keep], self.dst[keep])
+        weights = weight if keep is None else weight[keep]
+        indptr = np.zeros(self.n + 1, dtype=np.int32)
+        np.cumsum(np.bincount(src, minlength=self.n), out=indptr[1:])
+        return csr_matrix((weights, dst, indptr), shape=(self.n, self.n))
+
+
+def _adjacency(cells: IntArray, connectivity: int) -> _Adjacency:
+    """The symmetric neighbour graph of a row-major sorted ``(N, 2)`` cell array."""
     # Stride W+1 (W > every col + 1) keeps col-1 / col+1 from wrapping onto the next row.
     stride = int(cells[:, 1].max()) + 2
     lin = cells[:, 0] * stride + cells[:, 1]
-    offsets = [(0, 1, 1.0), (1, 0, 1.0)]
+    n = len(lin)
+    offsets = [(0, -1, 1.0), (0, 1, 1.0), (-1, 0, 1.0), (1, 0, 1.0)]
     if connectivity == 8:
-        offsets += [(1, 1, math.sqrt(2.0)), (1, -1, math.sqrt(2.0))]
-    src, dst, length = [], [], []
-    for dr, dc, step in offsets:
+        diagonal = math.sqrt(2.0)
+        offsets += [(-1, -1, diagonal), (-1, 1, diagonal), (1, -1, diagonal), (1, 1, diagonal)]
+    # Neighbours in increasing index order, so each cell's stored edges come sorted.
+    offsets.sort(key=lambda o: o[0] * stride + o[1])
+    neighbour = np.full((n, len(offsets)), -1, dtype=np.int64)
+    for k, (dr, dc, _) in enumerate(offsets):
         target = lin + dr * stride + dc
         pos = np.searchsorted(lin, target)
-        hit = pos < len(lin)
+        hit = pos < n
         hit[hit] = lin[pos[hit]] == target[hit]
-        src.append(np.flatnonzero(hit))
-        dst.append(pos[hit])
-        length.append(np.full(int(hit.sum()), step))
-    return np.concatenate(src), np.concatenate(dst), np.concatenate(length)
-
-
-def _graph(n: int, src: IntArray, dst: IntArray, weight: FloatArray) -> csr_matrix:
-    return csr_matrix((weight, (src, dst)), shape=(n, n))
+        neighbour[hit, k] = pos[hit]
+    present = neighbour >= 0
+    step = np.array([o[2] for o in offsets])
+    return _Adjacency(
+        n=n,
+        src=np.nonzero(present)[0],
+        dst=neighbour[present].astype(np.int32),
+        steps=np.broadcast_to(step, present.shape)[present],
+    )
 
 
 def _first_per_group(groups: IntArray, key: FloatArray) -> IntArray:
@@ -469,6 +627,9 @@ def cluster_frontier_cells(
     double sweep); each connected piece of a band gives one point, its snapped centroid. Clusters
     smaller than ``min_cluster_cells`` are dropped.
 
+    Every cluster depends on its own cells only (ties are broken by row-major cell order), which is
+    what lets :class:`FrontierMap` re-cluster just the components a mask change touched.
+
     Args:
         cells: ``(N, 2)`` int64 ``(row, col)`` frontier cells, unique, row-major sorted.
         grid: the grid they belong to (resolution and origin turn cells into map-frame points).
@@ -478,23 +639,40 @@ def cluster_frontier_cells(
         The kept clusters, ordered by their first cell (row-major); ``id`` is the list index.
     """
     params = params if params is not None else FrontierParams()
+    _, per_component = _cluster_components(cells, grid, params)
+    kept = [cluster for cluster in per_component if cluster is not None]
+    logger.debug("%d frontier cells -> %d clusters", len(cells), len(kept))
+    return kept
+
+
+def _cluster_components(
+    cells: IntArray, grid: OccupancyGrid, params: FrontierParams
+) -> tuple[IntArray, list[FrontierCluster | None]]:
+    """The connected components of ``cells`` and their clusters.
+
+    Returns:
+        Per cell its component, numbered ``0..K-1`` by first cell (row-major); per component its
+        cluster (``id`` = its index among the kept ones), or None when it is smaller than
+        ``min_cluster_cells``.
+    """
     n = len(cells)
     if n == 0:
-        return []
-    src, dst, steps = _neighbour_edges(cells, params.connectivity)
-    _, labels = connected_components(_graph(n, src, dst, steps), directed=False)
+        return np.zeros(0, dtype=np.int64), []
+    adjacency = _adjacency(cells, params.connectivity)
+    _, labels = connected_components(adjacency.graph(adjacency.steps), directed=True, connection="strong")
     sizes = np.bincount(labels)
     first = _first_per_group(labels, np.arange(n, dtype=np.float64))  # cells are row-major sorted
-    kept_labels = [int(lab) for lab in labels[np.sort(first)] if sizes[lab] >= params.min_cluster_cells]
-    if not kept_labels:
-        return []
+    by_first = labels[np.sort(first)]  # labels in first-cell order
+    rank = np.empty(len(sizes), dtype=np.int64)
+    rank[by_first] = np.arange(len(sizes))
+    component = rank[labels]
     band = np.zeros(n, dtype=np.int64)
     large = sizes[labels] >= params.large_cluster_cells
     if large.any():
-        band[large] = _geodesic_bands(n, src, dst, steps, labels, large, grid.resolution, params)
-    same_band = band[src] == band[dst]
+        band[large] = _geodesic_bands(adjacency, labels, large, grid.resolution, params)
+    same_band = band[adjacency.src] == band[adjacency.dst]
     _, pieces = connected_components(
-        _graph(n, src[same_band], dst[same_band], np.ones(int(same_band.sum()))), directed=False
+        adjacency.graph(np.ones(len(adjacency.src)), keep=same_band), directed=True, connection="strong"
     )
     reps = _snapped_centroids(cells, pieces)
     # Group cells and points by cluster once (stable sorts keep row-major / band order inside).
@@ -502,41 +680,42 @@ def cluster_frontier_cells(
     cell_starts = np.searchsorted(labels[by_label], np.arange(len(sizes) + 1))
     reps = reps[np.lexsort((reps, band[reps], labels[reps]))]
     rep_starts = np.searchsorted(labels[reps], np.arange(len(sizes) + 1))
-    clusters = []
-    for new_id, lab in enumerate(kept_labels):
+    per_component: list[FrontierCluster | None] = []
+    kept = 0
+    for lab in by_first.tolist():
+        if sizes[lab] < params.min_cluster_cells:
+            per_component.append(None)
+            continue
         members = by_label[cell_starts[lab] : cell_starts[lab + 1]]
         points_rc = cells[reps[rep_starts[lab] : rep_starts[lab + 1]]]
-        clusters.append(
+        per_component.append(
             FrontierCluster(
-                id=new_id,
+                id=kept,
                 cells=cells[members],
                 size=len(members),
                 points_xy=grid.cell_to_world(points_rc).reshape(-1, 2),
                 points_rc=points_rc,
             )
         )
-    logger.debug("%d frontier cells -> %d clusters", n, len(clusters))
-    return clusters
+        kept += 1
+    return component, per_component
 
 
 def _geodesic_bands(
-    n: int,
-    src: IntArray,
-    dst: IntArray,
-    steps: FloatArray,
+    adjacency: _Adjacency,
     labels: IntArray,
     large: BoolArray,
     resolution: float,
     params: FrontierParams,
 ) -> IntArray:
     """Band index ``floor(d / spacing)`` of each large-cluster cell, ``d`` measured from a cluster end."""
-    graph = _graph(n, src, dst, steps * resolution)
+    graph = adjacency.graph(adjacency.steps * resolution)
     large_idx = np.flatnonzero(large)
     start = _first_per_group(labels[large_idx], np.zeros(len(large_idx)))
     # Double sweep: the farthest cell from any cell is an end of the cluster.
-    dist = dijkstra(graph, directed=False, indices=large_idx[start], min_only=True)
+    dist = dijkstra(graph, directed=True, indices=large_idx[start], min_only=True)
     far = _first_per_group(labels[large_idx], -dist[large_idx])
-    dist = dijkstra(graph, directed=False, indices=large_idx[far], min_only=True)
+    dist = dijkstra(graph, directed=True, indices=large_idx[far], min_only=True)
     # The epsilon keeps sums like ten 0.1 m steps (0.999... m) in the band they mean to reach.
     return np.floor(dist[large_idx] / params.sample_spacing_m + _BAND_EPS).astype(np.int64)
 

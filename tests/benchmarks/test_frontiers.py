@@ -16,6 +16,7 @@ def test_quick_run_reports_identical_masks_in_the_record_format() -> None:
     assert data["name"] == "frontiers"
     assert data["ours_ms"] > 0 and data["peer_ms"] > 0
     assert data["extra"]["identical"] is True
+    assert data["extra"]["incremental_clusters_identical"] is True
     assert data["extra"]["frontier_cells"] > 0
 
 

@@ -305,3 +305,80 @@ def test_map_clusters_are_cached_per_version_and_flattened() -> None:
     assert targets.cluster_index.tolist() == [0] and targets.cluster_size.tolist() == [14]
     empty = flatten_targets([])
     assert empty.points_xy.shape == (0, 2) and len(empty.cluster_index) == 0
+
+
+def _assert_same_clusters(got: list, expected: list) -> None:
+    assert len(got) == len(expected)
+    for a, b in zip(got, expected, strict=True):
+        assert a.id == b.id and a.size == b.size
+        assert np.array_equal(a.cells, b.cells)
+        assert np.array_equal(a.points_rc, b.points_rc)
+        assert np.allclose(a.points_xy, b.points_xy, rtol=0.0, atol=0.0)
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    h=st.integers(3, 90),
+    w=st.integers(3, 90),
+    seed=st.integers(0, 2**16),
+    steps=st.integers(1, 8),
+    connectivity=st.sampled_from([4, 8]),
+    large=st.integers(3, 30),
+)
+def test_incremental_clusters_equal_a_cold_clustering_after_every_update(
+    h: int, w: int, seed: int, steps: int, connectivity: int, large: int
+) -> None:
+    """Only the components next to flipped cells are re-clustered; the result is the cold one."""
+    rng = np.random.default_rng(seed)
+    grid = OccupancyGrid((h, w), 0.5, origin=(-1.0, 2.0))
+    truth = rng.random((h, w)) < 0.1
+    grid.state[:] = np.where(rng.random((h, w)) < 0.5, U, np.where(truth, X, F))
+    params = FrontierParams(
+        hfov_rad=2.0,
+        max_range_m=6.0,
+        min_cluster_cells=3,
+        large_cluster_cells=large,
+        sample_spacing_m=1.0,
+        connectivity=connectivity,
+    )
+    frontiers = FrontierMap(grid.shape, params)
+    frontiers.rebuild(grid)
+    _assert_same_clusters(
+        frontiers.clusters(grid), cluster_frontier_cells(frontiers.frontier_cells(), grid, params)
+    )
+    for step in range(steps):
+        pose = Pose2D(
+            float(rng.uniform(0.0, w * 0.5)),
+            float(rng.uniform(2.0, h * 0.5 + 2.0)),
+            float(rng.uniform(-3, 3)),
+        )
+        update = _ray_scan(grid, truth, pose, 16, 3.0) if rng.random() < 0.5 else _patch(grid, rng)
+        frontiers.update(grid, update, pose)
+        if step % 2 == 0 or step == steps - 1:  # flips of several updates are gathered too
+            expected = cluster_frontier_cells(frontiers.frontier_cells(), grid, params)
+            _assert_same_clusters(frontiers.clusters(grid), expected)
+
+
+def test_incremental_clusters_keep_far_clusters_and_follow_a_merge_and_a_split() -> None:
+    state = np.full((10, 30), U, dtype=np.int8)
+    state[1:9, 1:6] = F  # left room
+    state[1:9, 20:29] = F  # right room, far from every change below
+    grid = _grid(state)
+    params = FrontierParams(min_cluster_cells=3, large_cluster_cells=1000)
+    frontiers = FrontierMap(grid.shape, params)
+    frontiers.rebuild(grid)
+    left, right = frontiers.clusters(grid)
+    # A corridor joins the left room to a new middle patch: one cluster there, the right one kept.
+    frontiers.update(grid, _set(grid, [(4, c) for c in range(6, 14)], F), Pose2D(2.0, 4.0, 0.0))
+    joined, right_again = frontiers.clusters(grid)
+    assert right_again.cells is right.cells  # not re-clustered: no flip within one cell of it
+    assert joined.size > left.size
+    _assert_same_clusters(
+        [joined, right_again], cluster_frontier_cells(frontiers.frontier_cells(), grid, params)
+    )
+    # A wall across the corridor leaves its cells frontier on both sides: two clusters again.
+    frontiers.update(grid, _set(grid, [(r, 10) for r in range(10)], X), Pose2D(2.0, 4.0, 0.0))
+    _assert_same_clusters(
+        frontiers.clusters(grid), cluster_frontier_cells(frontiers.frontier_cells(), grid, params)
+    )
+    assert len(frontiers.clusters(grid)) == 3
