@@ -17,7 +17,7 @@ something was delivered to the user ("a parcel arrived for me") asks for it.
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from executive.reasoners.knowledge import Mention, Vocabulary
 from executive.reasoners.text import parse_count
@@ -564,6 +564,7 @@ class InstructionParser:
                 continue
             start = index + length
             chunks = self._split(tokens, start, protected)
+            listed_from = len(found)
             for number, (chunk_start, chunk_end) in enumerate(chunks):
                 if tokens[chunk_start] in _SEARCH_VERBS:
                     continue  # "... and check the shed for shears": the shed is where to look
@@ -577,6 +578,7 @@ class InstructionParser:
                 found.append(item)
                 if item[0].indefinite and not listed:
                     return found  # the rest of the clause says what the indefinite item is for
+            found[listed_from:] = _share_relative_clause(found[listed_from:])
             index = chunks[-1][1] if chunks else start
             index = max(index, start)
         return found
@@ -1001,6 +1003,38 @@ def _starts_next_item(tokens: list[str], chunk_start: int) -> bool:
 
 
 _ARTICLES = frozenset({"a", "an", "the", "some", "any", "my", "his", "her", "their", "our", "your", "its"})
+
+
+# Words that open a relative clause a list of nouns can share ("a jacket and boots *that* keep me dry").
+_SHARED_RELATIVES = frozenset({"that", "which"})
+
+
+def _share_relative_clause(
+    listed: list[tuple[ItemRequest, tuple[int, int]]],
+) -> list[tuple[ItemRequest, tuple[int, int]]]:
+    """The items of one request, the last one's relative clause given to the bare nouns before it.
+
+    "Find me a jacket and boots that will keep me dry": the clause qualifies both nouns, so the
+    jacket is described as "jacket that will keep me dry" too. Only bare named nouns (no words of
+    their own beyond the head, not indefinite) take it, and only a clause opened by "that" or
+    "which" right after the last item's head.
+    """
+    if len(listed) < 2:
+        return listed
+    last = listed[-1][0]
+    words, head = last.description.split(), last.head.split()
+    if last.indefinite or not head or words[: len(head)] != head:
+        return listed
+    clause = words[len(head) :]
+    if not clause or clause[0] not in _SHARED_RELATIVES:
+        return listed
+    shared = []
+    for item, span in listed[:-1]:
+        bare = item.name is not None and not item.indefinite and item.description == item.head
+        if bare:
+            item = replace(item, description=" ".join([*item.head.split(), *clause]))
+        shared.append((item, span))
+    return [*shared, listed[-1]]
 
 
 def _describe(words: list[str]) -> str:

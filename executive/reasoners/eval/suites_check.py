@@ -12,9 +12,11 @@ Scoring (per episode, first plan on an empty memory):
   object it names (``laptop_3`` -> ``laptop``);
 - a predicted target *matches* a label when their canonical names (vocabulary synonyms,
   plurals) are equal, or when the label ends with the predicted name and the label's leading
-  words are scene-specific modifiers (``thermos`` matches ``red thermos``); a predicted colour or
-  size word the label does not contain rules the match out (``short black trash bin`` does not
-  match ``tall white trash bin``);
+  words only describe the instance, colour or size (``thermos`` matches ``red thermos``); a
+  leading word that names a kind does not (``jacket`` does not match ``rain jacket``: the scene's
+  leather jacket is a jacket too, and the robot reports it); a predicted colour or size word the
+  label does not contain rules the match out (``short black trash bin`` does not match
+  ``tall white trash bin``);
 - an episode is **correct** when every label is matched by a different predicted target and no
   predicted target is left over. Accuracy = correct episodes / episodes.
 """
@@ -68,6 +70,8 @@ def matches(target: Target, label: str, vocabulary: Vocabulary) -> bool:
     tail = label_words[len(label_words) - len(name_words) :] if len(name_words) < len(label_words) else []
     if tail != name_words:
         return False
+    if set(label_words[: len(label_words) - len(name_words)]) - _DISTINGUISHING:
+        return False  # the label's extra words name a kind (rain jacket), not an instance
     stated = {word for attribute in target.attributes for word in tokenize(attribute)}
     return not ((stated & _DISTINGUISHING) - set(label_words))
 

@@ -124,6 +124,17 @@ def test_relative_clauses_end_the_head_noun(parser: InstructionParser) -> None:
     assert novel.head == "novel"  # the listed item after the indefinite one is not lost
 
 
+def test_a_trailing_that_clause_describes_every_bare_noun_of_the_list(parser: InstructionParser) -> None:
+    jacket, boots = parser.parse("Find me a jacket and boots that will keep me dry.").items
+    assert boots.description == "boots that will keep me dry"
+    assert jacket.description == "jacket that will keep me dry"  # the clause qualifies both nouns
+    # A noun with words of its own keeps them; a clause opened by a pronoun stays with its noun.
+    red, boots = parser.parse("Find me a red jacket and boots that will keep me dry.").items
+    assert red.description == "red jacket"
+    jacket, shoes = parser.parse("Find me a jacket and the shoes he wears.").items
+    assert (jacket.description, shoes.description) == ("jacket", "shoes he wears")
+
+
 def test_two_purposes_give_two_indefinite_items(parser: InstructionParser) -> None:
     parsed = parser.parse("Find me something to dry off with and something to wrap myself in.")
     assert [item.purpose for item in parsed.items] == ["to dry off with", "to wrap myself in"]

@@ -18,6 +18,7 @@ def test_matching_a_scene_label() -> None:
     assert matches(_target("trash bin", "tall", "white"), "tall white trash bin", vocabulary)
     assert not matches(_target("trash bin", "short", "black"), "tall white trash bin", vocabulary)
     assert not matches(_target("jacket"), "rain boots", vocabulary)
+    assert not matches(_target("jacket"), "rain jacket", vocabulary)  # a kind, not an instance
 
 
 def test_an_episode_needs_every_label_and_nothing_else() -> None:
