@@ -15,6 +15,7 @@ from skills.instances import RetireReason
 from skills.verification import (
     CandidateView,
     TargetLike,
+    VerificationOutcome,
     VerificationParams,
     VerificationResult,
     VerifierAnswerLike,
@@ -188,10 +189,22 @@ class ConfirmTarget(VerifyTarget):
     """Re-verify the verified node from close by, before it is reported.
 
     A node can be verified on a strong detection alone, from afar, with no caption yet (the
-    detector took a blue backpack for a "medical kit"). Standing by it, the cameras caption it:
-    when the node has a caption now that it was not verified on, the verifier is asked again
-    about that node alone. SUCCESS when it still matches (or there is nothing new to judge);
-    FAILURE, the node rejected for the target, when the caption says it is something else.
+    detector took a blue backpack for a "medical kit", a fishing rod for "firewood"). Standing by
+    it, the cameras caption it: when the node has a caption now that it was not verified on, the
+    verifier is asked again about that node alone. When it has none yet, the leaf waits up to
+    ``caption_wait_s`` of mission time for one (the cameras fire in turn, so one may not have
+    looked yet) and then asks. When none comes, the close-up detections may have gone to another
+    node of the same object (a 2 m fishing rod makes two nodes, one per end): a node within
+    ``same_object_radius_m`` that was seen during the wait, has a caption and was rejected for
+    this target takes this node down with it; otherwise the detection stands. SUCCESS when the
+    node still matches (or there is nothing new to judge); FAILURE, the node rejected for the
+    target, when a caption says it is something else.
+
+    Args:
+        caption_wait_s: how long to wait by the node for a first caption, seconds of mission
+            time (0: do not wait).
+        same_object_radius_m: a rejected, captioned node this close to the node (centroids, map
+            frame) and seen while waiting is taken for the same object, metres.
     """
 
     def __init__(
@@ -201,31 +214,102 @@ class ConfirmTarget(VerifyTarget):
         verifier: VerifierFn,
         params: VerifyTargetParams | None = None,
         name: str | None = None,
+        caption_wait_s: float = 2.0,
+        same_object_radius_m: float = 0.75,
     ) -> None:
         super().__init__(ctx, target, verifier, params, name=name or f"ConfirmTarget:{target.name}")
+        if caption_wait_s < 0.0 or same_object_radius_m < 0.0:
+            raise ValueError(
+                "caption_wait_s and same_object_radius_m must be >= 0, "
+                f"got {caption_wait_s}, {same_object_radius_m}"
+            )
+        self.caption_wait_s = caption_wait_s
+        self.same_object_radius_m = same_object_radius_m
+        self._seen_before: dict[str, int] = {}
         self._nothing_new = False
+        self._node_id: str | None = None
+        self._judged = ""
+        self._wait_until: float | None = None
 
     def initialise(self) -> None:
-        """Ask again when the verified node has a caption it was not verified on."""
+        """Ask again when the verified node has a caption it was not verified on; wait for one
+        when it has no caption at all."""
         result: VerificationResult | None = self.read(self.ctx.keys.verified)
         graph = self.ctx.need_semantic().graph
         node = graph.object(result.node_id) if result is not None and result.node_id else None
-        judged = "" if result is None else _judged_caption(result)
-        if node is None or not node.caption or node.caption == judged:
-            self._nothing_new = True
-            self._nodes, self._future = [], None
+        self._judged = "" if result is None else _judged_caption(result)
+        self._node_id = None if node is None else node.node_id
+        self._nodes, self._future, self._wait_until = [], None, None
+        self._nothing_new = node is None or node.caption == self._judged
+        if node is None:
             return
-        self._nothing_new = False
-        self.clear(self.ctx.keys.verified)
-        # Judged afresh: a candidate again until the verifier answers (verified, or rejected).
-        self._submit([graph.set_status(node.node_id, ObjectStatus.CANDIDATE)])
+        if node.caption and node.caption != self._judged:
+            self._ask_again()
+        elif not node.caption and self.caption_wait_s > 0.0:
+            self._nothing_new = False
+            self._wait_until = self.ctx.clock.now() + self.caption_wait_s
+            self._seen_before = {n.node_id: n.observations for n in self._neighbours(node)}
 
     def update(self) -> Status:
-        """SUCCESS at once when there is nothing new; else as VerifyTarget."""
+        """SUCCESS at once when there is nothing new; RUNNING while waiting for a caption; else as
+        VerifyTarget."""
         if self._nothing_new:
             self.feedback_message = "nothing new to confirm"
             return Status.SUCCESS
+        if self._wait_until is not None:
+            assert self._node_id is not None
+            node = self.ctx.need_semantic().graph.object(self._node_id)
+            if not node.caption:
+                if self.ctx.clock.now() < self._wait_until - _TIME_EPS_S:
+                    self.feedback_message = f"waiting for a close-up caption of {self._node_id}"
+                    return Status.RUNNING
+                return self._without_caption(node)
+            self._ask_again()
         return super().update()
+
+    def _neighbours(self, node: ObjectNode) -> list[ObjectNode]:
+        """The other nodes whose centroids lie within ``same_object_radius_m`` of ``node``'s."""
+        graph = self.ctx.need_semantic().graph
+        x, y = node.centroid[0], node.centroid[1]
+        return [
+            other
+            for other in graph.objects()
+            if other.node_id != node.node_id
+            and np.hypot(other.centroid[0] - x, other.centroid[1] - y) <= self.same_object_radius_m
+        ]
+
+    def _without_caption(self, node: ObjectNode) -> Status:
+        """The wait ended without a caption: FAILURE when a rejected twin was seen meanwhile, else SUCCESS."""
+        graph = self.ctx.need_semantic().graph
+        name = self.target.name
+        for other in self._neighbours(node):
+            seen_meanwhile = other.observations > self._seen_before.get(other.node_id, 0)
+            if seen_meanwhile and other.caption and name in other.rejected_for:
+                graph.set_status(node.node_id, ObjectStatus.REJECTED, target=name)
+                self.clear(self.ctx.keys.verified)
+                self._retire_near(node.centroid[:2])
+                reason = f"its close-up went to {other.node_id}, rejected for {name}: {other.caption!r}"
+                self.ctx.emit(
+                    "verified",
+                    target=name,
+                    outcome=str(VerificationOutcome.NONE_MATCHED),
+                    node=None,
+                    scores={},
+                    demoted=[node.node_id],
+                    reason=reason,
+                )
+                self.feedback_message = f"{node.node_id} {reason}"
+                return Status.FAILURE
+        self.feedback_message = f"no close-up caption of {node.node_id}: the detection stands"
+        return Status.SUCCESS
+
+    def _ask_again(self) -> None:
+        """Submit the verified node alone, as a candidate again until the verifier answers."""
+        assert self._node_id is not None
+        graph = self.ctx.need_semantic().graph
+        self._nothing_new, self._wait_until = False, None
+        self.clear(self.ctx.keys.verified)
+        self._submit([graph.set_status(self._node_id, ObjectStatus.CANDIDATE)])
 
 
 def _judged_caption(result: VerificationResult) -> str:

@@ -386,3 +386,68 @@ def test_confirm_asks_nothing_when_the_node_was_verified_on_its_caption(make_ctx
     leaf = ConfirmTarget(ctx, UMBRELLA, verifier)
     assert _run(leaf, ctx, 1) == [Status.SUCCESS]
     assert verifier.shown == [] and _verified(ctx).node_id == "obj_1"
+
+
+def test_confirm_waits_for_a_first_caption_then_asks_about_it(make_ctx) -> None:
+    ctx, semantic, _ = _setup(make_ctx)
+    _verify_uncaptioned_obj_3(ctx)
+    verifier = RecordingVerifier(VerifierAnswer(None, {"obj_3": 0.1}, "the caption names fishing rod"))
+    leaf = ConfirmTarget(ctx, UMBRELLA, verifier, caption_wait_s=2.0)
+    assert _run(leaf, ctx, 2) == [Status.RUNNING, Status.RUNNING]  # no caption yet: wait by it
+    assert verifier.shown == []
+    _caption_close_up(semantic, "black fishing rod (fibreglass, reel), about 0.05 m tall")
+    assert _run(leaf, ctx, 1) == [Status.FAILURE]  # the caption came: asked, and it is not one
+    assert verifier.shown == [["obj_3"]]
+    assert _statuses(semantic)["obj_3"] == ObjectStatus.REJECTED and _verified(ctx) is None
+
+
+def test_confirm_lets_the_detection_stand_when_no_caption_comes_in_time(make_ctx) -> None:
+    ctx, semantic, _ = _setup(make_ctx)
+    _verify_uncaptioned_obj_3(ctx)
+    verifier = RecordingVerifier(VerifierAnswer(None, {}, "must not be asked"))
+    leaf = ConfirmTarget(ctx, UMBRELLA, verifier, caption_wait_s=1.0)
+    # 0.25 s ticks: waiting at 0, 0.25, 0.5, 0.75 s of the wait; at 1.0 s it gives up.
+    assert _run(leaf, ctx, 5) == [Status.RUNNING] * 4 + [Status.SUCCESS]
+    assert verifier.shown == [] and _verified(ctx).node_id == "obj_3"
+    assert _statuses(semantic)["obj_3"] == ObjectStatus.VERIFIED
+    no_wait = ConfirmTarget(ctx, UMBRELLA, verifier, caption_wait_s=0.0)
+    assert _run(no_wait, ctx, 1) == [Status.SUCCESS]
+    with pytest.raises(ValueError, match="caption_wait_s"):
+        ConfirmTarget(ctx, UMBRELLA, verifier, caption_wait_s=-1.0)
+
+
+def _twin_of_obj_3(semantic, t):
+    """A captioned detection 0.7 m from obj_3: node obj_4, the other end of the same long object."""
+    twin = Detection(
+        "umbrella", 0.6, (0, 0, 4, 4), 400, (2.7, 6.0, 0.5), 1.0, DetectionRegion(0.0, 0.1, 0.6), "front", t,
+        caption="olive fishing rod (fibreglass, reel), about 0.05 m tall",
+    )  # fmt: skip
+    assert semantic.graph.integrate([twin], Pose2D(2.7, 5.0, 1.57)) == ["obj_4"]
+
+
+def test_confirm_rejects_a_node_whose_close_up_went_to_a_rejected_twin(make_ctx) -> None:
+    ctx, semantic, events = _setup(make_ctx)
+    _verify_uncaptioned_obj_3(ctx)
+    _twin_of_obj_3(semantic, 1.0)
+    semantic.graph.set_status("obj_4", ObjectStatus.REJECTED, target="umbrella")
+    verifier = RecordingVerifier(VerifierAnswer(None, {}, "must not be asked"))
+    leaf = ConfirmTarget(ctx, UMBRELLA, verifier, caption_wait_s=0.5)
+    assert _run(leaf, ctx, 1) == [Status.RUNNING]
+    _twin_of_obj_3(semantic, 2.0)  # seen again while waiting: the cameras looked there
+    assert _run(leaf, ctx, 2) == [Status.RUNNING, Status.FAILURE]
+    assert _statuses(semantic)["obj_3"] == ObjectStatus.REJECTED and _verified(ctx) is None
+    assert "umbrella" in semantic.graph.object("obj_3").rejected_for
+    assert verifier.shown == [] and events[-1][0] == "verified"
+    assert "obj_4" in events[-1][1]["reason"]
+
+
+def test_confirm_keeps_a_node_whose_rejected_neighbour_was_not_seen_while_waiting(make_ctx) -> None:
+    ctx, semantic, _ = _setup(make_ctx)
+    _verify_uncaptioned_obj_3(ctx)
+    _twin_of_obj_3(semantic, 1.0)
+    semantic.graph.set_status("obj_4", ObjectStatus.REJECTED, target="umbrella")
+    leaf = ConfirmTarget(
+        ctx, UMBRELLA, RecordingVerifier(VerifierAnswer(None, {}, "unused")), caption_wait_s=0.5
+    )
+    assert _run(leaf, ctx, 3) == [Status.RUNNING, Status.RUNNING, Status.SUCCESS]
+    assert _statuses(semantic)["obj_3"] == ObjectStatus.VERIFIED
