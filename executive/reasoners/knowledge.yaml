@@ -115,10 +115,10 @@ contexts:
       - "the dress code is black tie"
       - "going to a fancy ceremony"
     objects:
-      - {name: suit, is_a: [jacket, coat, outfit, clothes], attributes: [formal, black], avoid: [hoodie, t-shirt, rain jacket], wear: true}
+      - {name: suit, is_a: [jacket, coat, outfit, clothes], attributes: [formal], avoid: [hoodie, t-shirt, rain jacket], wear: true}
       - {name: dress shoes, is_a: [shoes, footwear], attributes: [formal, leather, polished], avoid: [sneakers, sandals, rain boots], wear: true}
       - {name: bow tie, is_a: [tie], attributes: [formal], wear: true}
-      - {name: dress shirt, is_a: [shirt], attributes: [formal, white], wear: true, default: false}
+      - {name: dress shirt, is_a: [shirt], attributes: [formal], wear: true, default: false}
 
   - name: job interview
     cues: [interview]
@@ -286,7 +286,7 @@ contexts:
       - "flames are coming from the stove"
       - "put out the blaze"
     objects:
-      - {name: fire extinguisher, is_a: [extinguisher], attributes: [red], avoid: [fire hydrant, trash bin]}
+      - {name: fire extinguisher, is_a: [extinguisher], avoid: [fire hydrant, trash bin]}
 
   - name: bedtime
     cues: [sleep, sleepy, bedtime, nap, tired, asleep]

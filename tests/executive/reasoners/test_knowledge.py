@@ -6,6 +6,7 @@ from pathlib import Path
 
 import pytest
 
+from executive.reasoners.instruction import HUES
 from executive.reasoners.knowledge import (
     KnowledgeBase,
     KnowledgeError,
@@ -36,6 +37,15 @@ def test_every_kb_object_is_a_canonical_vocabulary_name(kb: KnowledgeBase) -> No
         assert context.room_hint is None or context.room_hint in room_types
         for obj in context.objects:
             assert obj.name in names, (context.name, obj.name)
+
+
+def test_kb_objects_carry_no_colour(kb: KnowledgeBase) -> None:
+    """A target's colours are requirements in verification (a caption in another colour fails), so
+    the KB must not give an object a merely typical one: the black-tie suit may be any colour."""
+    for context in kb.contexts:
+        for obj in context.objects:
+            colours = {word for attribute in obj.attributes for word in tokenize(attribute)} & HUES
+            assert not colours, (context.name, obj.name, colours)
 
 
 @pytest.mark.parametrize(
