@@ -53,7 +53,7 @@ from memory.scene_graph import ObjectNode, ObjectStatus
 from skills.verification import CandidateView, TargetLike
 from trees.actions.hold_position import HoldPosition
 from trees.actions.select_frontier_goal import FrontierPolicy
-from trees.actions.verify_target import VerifyTargetParams
+from trees.actions.verify_target import ConfirmParams, VerifyTargetParams
 from trees.context import MissionContext
 from trees.contract import check_blackboard_contract
 from trees.subtrees.exploration import build_search
@@ -345,7 +345,15 @@ class PlanController:
     def _compile(self, subtask: Subtask, plan: Plan) -> py_trees.behaviour.Behaviour:
         if isinstance(subtask, GoToTask):
             params = VerifyTargetParams(sim_latency_s=self.params.sim_latency_s)
-            return build_go_to(self.ctx, plan.target(subtask.target), self.verifier, params, ready=self.ready)
+            confirm = ConfirmParams() if self.method.close_look else ConfirmParams(caption_wait_s=0.0)
+            return build_go_to(
+                self.ctx,
+                plan.target(subtask.target),
+                self.verifier,
+                params,
+                ready=self.ready,
+                confirm=confirm,
+            )
         targets = [plan.target(name) for name in subtask.for_targets]
         return build_search(self.ctx, self.policy, targets, self.method.candidate, check=self.candidate_for)
 

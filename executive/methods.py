@@ -41,6 +41,10 @@ class MethodSpec:
         candidate: when a detection stops exploration.
         value_map: the method keeps a VLFM value map.
         oracle: targets and their positions come from the ground truth (simulation only).
+        close_look: before a report, wait by a node verified without a caption for a close-up
+            and reject it when the close look contradicts the detection
+            (``trees.actions.verify_target.ConfirmParams``); off for the methods that report on
+            detection, and for the oracle, whose nodes are known, not detected.
         max_go_to_attempts: failed ``go_to`` subtasks of any kind after which a candidate is
             given up (``ControllerParams.max_go_to_attempts``). The oracle plans through space
             it has not mapped, so its paths are found blocked on the way far more often.
@@ -55,6 +59,7 @@ class MethodSpec:
     candidate: CandidateParams = field(default_factory=CandidateParams)
     value_map: bool = False
     oracle: bool = False
+    close_look: bool = True
     max_go_to_attempts: int = 10
 
 
@@ -78,6 +83,7 @@ METHODS: dict[str, MethodSpec] = {
         verify_with_reasoner=False,
         candidate=_REPORT_ON_DETECTION,
         value_map=True,
+        close_look=False,
     ),
     "frontier": MethodSpec(
         "frontier",
@@ -85,6 +91,7 @@ METHODS: dict[str, MethodSpec] = {
         policy="closest",
         verify_with_reasoner=False,
         candidate=_REPORT_ON_DETECTION,
+        close_look=False,
     ),
     "oracle": MethodSpec(
         "oracle",
@@ -92,6 +99,7 @@ METHODS: dict[str, MethodSpec] = {
         policy="closest",
         candidate=_REPORT_ON_DETECTION,
         oracle=True,
+        close_look=False,
         max_go_to_attempts=40,
     ),
 }

@@ -56,6 +56,32 @@ class VerifyTargetParams:
     verification: VerificationParams = field(default_factory=VerificationParams)
 
 
+@dataclass(frozen=True)
+class ConfirmParams:
+    """Parameters of ConfirmTarget's look from close by.
+
+    Attributes:
+        caption_wait_s: how long to wait by a node verified without a caption for its first
+            caption, seconds of mission time (0: do not wait, and none of the rules below apply).
+        same_object_radius_m: a rejected, captioned node this close to the node (centroids, map
+            frame) and detected while waiting is taken for the same object, metres.
+        reject_if_not_redetected: reject the node when no detection at all reached it while the
+            robot waited by it (a look-alike seen from afar that the detector does not take for
+            the target from close by). Flag.
+    """
+
+    caption_wait_s: float = 2.0
+    same_object_radius_m: float = 0.75
+    reject_if_not_redetected: bool = True
+
+    def __post_init__(self) -> None:
+        if self.caption_wait_s < 0.0 or self.same_object_radius_m < 0.0:
+            raise ValueError(
+                "caption_wait_s and same_object_radius_m must be >= 0, "
+                f"got {self.caption_wait_s}, {self.same_object_radius_m}"
+            )
+
+
 class VerifyTarget(MissionBehaviour):
     """Coarse-to-fine check for one target (paper section 3.1.2).
 
@@ -193,18 +219,14 @@ class ConfirmTarget(VerifyTarget):
     it, the cameras caption it: when the node has a caption now that it was not verified on, the
     verifier is asked again about that node alone. When it has none yet, the leaf waits up to
     ``caption_wait_s`` of mission time for one (the cameras fire in turn, so one may not have
-    looked yet) and then asks. When none comes, the close-up detections may have gone to another
-    node of the same object (a 2 m fishing rod makes two nodes, one per end): a node within
-    ``same_object_radius_m`` that was seen during the wait, has a caption and was rejected for
-    this target takes this node down with it; otherwise the detection stands. SUCCESS when the
-    node still matches (or there is nothing new to judge); FAILURE, the node rejected for the
-    target, when a caption says it is something else.
-
-    Args:
-        caption_wait_s: how long to wait by the node for a first caption, seconds of mission
-            time (0: do not wait).
-        same_object_radius_m: a rejected, captioned node this close to the node (centroids, map
-            frame) and seen while waiting is taken for the same object, metres.
+    looked yet) and then asks. When none comes: with no detection at all of the node during the
+    wait, the detector no longer takes it for the target from close by (a duffel bag scored a
+    "medical kit" from 4 m) and the node is rejected; when the close-up detections went to another
+    node of the same object (a 2 m fishing rod makes two nodes, one per end), a node within
+    ``same_object_radius_m`` that was detected meanwhile, has a caption and was rejected for this
+    target takes this node down with it; otherwise the detection stands. SUCCESS when the node
+    still matches (or there is nothing new to judge); FAILURE, the node rejected for the target,
+    when the close look says it is something else. See :class:`ConfirmParams`.
     """
 
     def __init__(
@@ -214,17 +236,10 @@ class ConfirmTarget(VerifyTarget):
         verifier: VerifierFn,
         params: VerifyTargetParams | None = None,
         name: str | None = None,
-        caption_wait_s: float = 2.0,
-        same_object_radius_m: float = 0.75,
+        confirm: ConfirmParams | None = None,
     ) -> None:
         super().__init__(ctx, target, verifier, params, name=name or f"ConfirmTarget:{target.name}")
-        if caption_wait_s < 0.0 or same_object_radius_m < 0.0:
-            raise ValueError(
-                "caption_wait_s and same_object_radius_m must be >= 0, "
-                f"got {caption_wait_s}, {same_object_radius_m}"
-            )
-        self.caption_wait_s = caption_wait_s
-        self.same_object_radius_m = same_object_radius_m
+        self.confirm = confirm or ConfirmParams()
         self._seen_before: dict[str, int] = {}
         self._nothing_new = False
         self._node_id: str | None = None
@@ -245,10 +260,10 @@ class ConfirmTarget(VerifyTarget):
             return
         if node.caption and node.caption != self._judged:
             self._ask_again()
-        elif not node.caption and self.caption_wait_s > 0.0:
+        elif not node.caption and self.confirm.caption_wait_s > 0.0:
             self._nothing_new = False
-            self._wait_until = self.ctx.clock.now() + self.caption_wait_s
-            self._seen_before = {n.node_id: n.observations for n in self._neighbours(node)}
+            self._wait_until = self.ctx.clock.now() + self.confirm.caption_wait_s
+            self._seen_before = {n.node_id: n.observations for n in [node, *self._neighbours(node)]}
 
     def update(self) -> Status:
         """SUCCESS at once when there is nothing new; RUNNING while waiting for a caption; else as
@@ -275,33 +290,43 @@ class ConfirmTarget(VerifyTarget):
             other
             for other in graph.objects()
             if other.node_id != node.node_id
-            and np.hypot(other.centroid[0] - x, other.centroid[1] - y) <= self.same_object_radius_m
+            and np.hypot(other.centroid[0] - x, other.centroid[1] - y) <= self.confirm.same_object_radius_m
         ]
 
     def _without_caption(self, node: ObjectNode) -> Status:
         """The wait ended without a caption: FAILURE when a rejected twin was seen meanwhile, else SUCCESS."""
-        graph = self.ctx.need_semantic().graph
         name = self.target.name
+        wait = self.confirm.caption_wait_s
+        if self.confirm.reject_if_not_redetected and node.observations <= self._seen_before.get(
+            node.node_id, 0
+        ):
+            return self._reject(node, f"not detected again in {wait:.1f} s by it")
         for other in self._neighbours(node):
             seen_meanwhile = other.observations > self._seen_before.get(other.node_id, 0)
             if seen_meanwhile and other.caption and name in other.rejected_for:
-                graph.set_status(node.node_id, ObjectStatus.REJECTED, target=name)
-                self.clear(self.ctx.keys.verified)
-                self._retire_near(node.centroid[:2])
-                reason = f"its close-up went to {other.node_id}, rejected for {name}: {other.caption!r}"
-                self.ctx.emit(
-                    "verified",
-                    target=name,
-                    outcome=str(VerificationOutcome.NONE_MATCHED),
-                    node=None,
-                    scores={},
-                    demoted=[node.node_id],
-                    reason=reason,
+                return self._reject(
+                    node, f"its close-up went to {other.node_id}, rejected: {other.caption!r}"
                 )
-                self.feedback_message = f"{node.node_id} {reason}"
-                return Status.FAILURE
         self.feedback_message = f"no close-up caption of {node.node_id}: the detection stands"
         return Status.SUCCESS
+
+    def _reject(self, node: ObjectNode, reason: str) -> Status:
+        """Reject ``node`` for the target after the close look (no verifier call): FAILURE."""
+        name = self.target.name
+        self.ctx.need_semantic().graph.set_status(node.node_id, ObjectStatus.REJECTED, target=name)
+        self.clear(self.ctx.keys.verified)
+        self._retire_near(node.centroid[:2])
+        self.ctx.emit(
+            "verified",
+            target=name,
+            outcome=str(VerificationOutcome.NONE_MATCHED),
+            node=None,
+            scores={},
+            demoted=[node.node_id],
+            reason=f"{node.node_id} {reason}",
+        )
+        self.feedback_message = f"{node.node_id} {reason}"
+        return Status.FAILURE
 
     def _ask_again(self) -> None:
         """Submit the verified node alone, as a candidate again until the verifier answers."""

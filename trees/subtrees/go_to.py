@@ -29,7 +29,13 @@ from trees.actions.compute_path_to_goal import ComputePathToGoal
 from trees.actions.follow_path import FollowPath, FollowPathParams
 from trees.actions.report_target import ReportTarget
 from trees.actions.select_approach_goal import SelectApproachGoal
-from trees.actions.verify_target import ConfirmTarget, VerifierFn, VerifyTarget, VerifyTargetParams
+from trees.actions.verify_target import (
+    ConfirmParams,
+    ConfirmTarget,
+    VerifierFn,
+    VerifyTarget,
+    VerifyTargetParams,
+)
 from trees.conditions.is_path_clear import IsPathClear
 from trees.context import MissionContext
 from trees.subtrees.recovery import RecoverWhenStuck, RecoveryParams
@@ -43,8 +49,11 @@ def build_go_to(
     follow_params: FollowPathParams | None = None,
     ready: Callable[[ObjectNode], bool] | None = None,
     recovery: RecoveryParams | None = None,
+    confirm: ConfirmParams | None = None,
 ) -> py_trees.behaviour.Behaviour:
     """The go-to subtree for ``target``; SUCCESS once reported, FAILURE if any step fails.
+
+    ``confirm`` sets the close look before the report (:class:`ConfirmParams`).
 
     A stuck robot is freed and the approach re-planned and retried, at most
     ``recovery.max_recoveries_per_goal`` times per goal (default :class:`RecoveryParams`).
@@ -67,7 +76,7 @@ def build_go_to(
             SelectApproachGoal(ctx),
             ComputePathToGoal(ctx),
             approach,
-            ConfirmTarget(ctx, target, verifier, verify_params),
+            ConfirmTarget(ctx, target, verifier, verify_params, confirm=confirm),
             ReportTarget(ctx, target.name),
         ],
     )

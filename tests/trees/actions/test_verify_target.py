@@ -17,7 +17,7 @@ from skills.instances import InstancePool, RetireReason
 from skills.perception import Detection, DetectionRegion
 from skills.scoring import VLScoreBook
 from skills.verification import TargetQuery, VerificationOutcome, VerifierAnswer
-from trees.actions.verify_target import ConfirmTarget, VerifyTarget, VerifyTargetParams
+from trees.actions.verify_target import ConfirmParams, ConfirmTarget, VerifyTarget, VerifyTargetParams
 from trees.fakes import tick_and_advance
 from trees.semantic import SemanticMemory
 
@@ -392,7 +392,7 @@ def test_confirm_waits_for_a_first_caption_then_asks_about_it(make_ctx) -> None:
     ctx, semantic, _ = _setup(make_ctx)
     _verify_uncaptioned_obj_3(ctx)
     verifier = RecordingVerifier(VerifierAnswer(None, {"obj_3": 0.1}, "the caption names fishing rod"))
-    leaf = ConfirmTarget(ctx, UMBRELLA, verifier, caption_wait_s=2.0)
+    leaf = ConfirmTarget(ctx, UMBRELLA, verifier, confirm=ConfirmParams(caption_wait_s=2.0))
     assert _run(leaf, ctx, 2) == [Status.RUNNING, Status.RUNNING]  # no caption yet: wait by it
     assert verifier.shown == []
     _caption_close_up(semantic, "black fishing rod (fibreglass, reel), about 0.05 m tall")
@@ -405,15 +405,17 @@ def test_confirm_lets_the_detection_stand_when_no_caption_comes_in_time(make_ctx
     ctx, semantic, _ = _setup(make_ctx)
     _verify_uncaptioned_obj_3(ctx)
     verifier = RecordingVerifier(VerifierAnswer(None, {}, "must not be asked"))
-    leaf = ConfirmTarget(ctx, UMBRELLA, verifier, caption_wait_s=1.0)
+    leaf = ConfirmTarget(
+        ctx, UMBRELLA, verifier, confirm=ConfirmParams(caption_wait_s=1.0, reject_if_not_redetected=False)
+    )
     # 0.25 s ticks: waiting at 0, 0.25, 0.5, 0.75 s of the wait; at 1.0 s it gives up.
     assert _run(leaf, ctx, 5) == [Status.RUNNING] * 4 + [Status.SUCCESS]
     assert verifier.shown == [] and _verified(ctx).node_id == "obj_3"
     assert _statuses(semantic)["obj_3"] == ObjectStatus.VERIFIED
-    no_wait = ConfirmTarget(ctx, UMBRELLA, verifier, caption_wait_s=0.0)
+    no_wait = ConfirmTarget(ctx, UMBRELLA, verifier, confirm=ConfirmParams(caption_wait_s=0.0))
     assert _run(no_wait, ctx, 1) == [Status.SUCCESS]
     with pytest.raises(ValueError, match="caption_wait_s"):
-        ConfirmTarget(ctx, UMBRELLA, verifier, caption_wait_s=-1.0)
+        ConfirmParams(caption_wait_s=-1.0)
 
 
 def _twin_of_obj_3(semantic, t):
@@ -431,7 +433,9 @@ def test_confirm_rejects_a_node_whose_close_up_went_to_a_rejected_twin(make_ctx)
     _twin_of_obj_3(semantic, 1.0)
     semantic.graph.set_status("obj_4", ObjectStatus.REJECTED, target="umbrella")
     verifier = RecordingVerifier(VerifierAnswer(None, {}, "must not be asked"))
-    leaf = ConfirmTarget(ctx, UMBRELLA, verifier, caption_wait_s=0.5)
+    leaf = ConfirmTarget(
+        ctx, UMBRELLA, verifier, confirm=ConfirmParams(caption_wait_s=0.5, reject_if_not_redetected=False)
+    )
     assert _run(leaf, ctx, 1) == [Status.RUNNING]
     _twin_of_obj_3(semantic, 2.0)  # seen again while waiting: the cameras looked there
     assert _run(leaf, ctx, 2) == [Status.RUNNING, Status.FAILURE]
@@ -447,7 +451,36 @@ def test_confirm_keeps_a_node_whose_rejected_neighbour_was_not_seen_while_waitin
     _twin_of_obj_3(semantic, 1.0)
     semantic.graph.set_status("obj_4", ObjectStatus.REJECTED, target="umbrella")
     leaf = ConfirmTarget(
-        ctx, UMBRELLA, RecordingVerifier(VerifierAnswer(None, {}, "unused")), caption_wait_s=0.5
+        ctx,
+        UMBRELLA,
+        RecordingVerifier(VerifierAnswer(None, {}, "unused")),
+        confirm=ConfirmParams(caption_wait_s=0.5, reject_if_not_redetected=False),
     )
     assert _run(leaf, ctx, 3) == [Status.RUNNING, Status.RUNNING, Status.SUCCESS]
     assert _statuses(semantic)["obj_3"] == ObjectStatus.VERIFIED
+
+
+def _uncaptioned_close_up(semantic, t):
+    """A detection of obj_3 from close by that is too small for a caption."""
+    close = Detection(
+        "umbrella", 0.6, (0, 0, 2, 2), 4, (2.0, 6.0, 0.5), 1.0, DetectionRegion(0.0, 0.1, 0.6), "front", t,
+    )  # fmt: skip
+    assert semantic.graph.integrate([close], Pose2D(2.0, 5.0, 1.57)) == ["obj_3"]
+
+
+def test_confirm_rejects_a_node_no_detection_reached_while_waiting_by_it(make_ctx) -> None:
+    ctx, semantic, events = _setup(make_ctx)
+    _verify_uncaptioned_obj_3(ctx)
+    verifier = RecordingVerifier(VerifierAnswer(None, {}, "must not be asked"))
+    leaf = ConfirmTarget(ctx, UMBRELLA, verifier, confirm=ConfirmParams(caption_wait_s=0.5))
+    assert _run(leaf, ctx, 3) == [Status.RUNNING, Status.RUNNING, Status.FAILURE]
+    assert _statuses(semantic)["obj_3"] == ObjectStatus.REJECTED and _verified(ctx) is None
+    assert verifier.shown == [] and "not detected again" in events[-1][1]["reason"]
+    # Detected again (too small for a caption): the detection stands.
+    ctx, semantic, _ = _setup(make_ctx)
+    _verify_uncaptioned_obj_3(ctx)
+    leaf = ConfirmTarget(ctx, UMBRELLA, verifier, confirm=ConfirmParams(caption_wait_s=0.5))
+    assert _run(leaf, ctx, 1) == [Status.RUNNING]
+    _uncaptioned_close_up(semantic, 1.0)
+    assert _run(leaf, ctx, 2) == [Status.RUNNING, Status.SUCCESS]
+    assert _statuses(semantic)["obj_3"] == ObjectStatus.VERIFIED and _verified(ctx).node_id == "obj_3"
