@@ -243,7 +243,6 @@ class ConfirmTarget(VerifyTarget):
         self._seen_before: dict[str, int] = {}
         self._nothing_new = False
         self._node_id: str | None = None
-        self._judged = ""
         self._wait_until: float | None = None
 
     def initialise(self) -> None:
@@ -252,13 +251,13 @@ class ConfirmTarget(VerifyTarget):
         result: VerificationResult | None = self.read(self.ctx.keys.verified)
         graph = self.ctx.need_semantic().graph
         node = graph.object(result.node_id) if result is not None and result.node_id else None
-        self._judged = "" if result is None else _judged_caption(result)
+        judged = "" if result is None else _judged_caption(result)
         self._node_id = None if node is None else node.node_id
         self._nodes, self._future, self._wait_until = [], None, None
-        self._nothing_new = node is None or node.caption == self._judged
+        self._nothing_new = node is None or node.caption == judged
         if node is None:
             return
-        if node.caption and node.caption != self._judged:
+        if node.caption and node.caption != judged:
             self._ask_again()
         elif not node.caption and self.confirm.caption_wait_s > 0.0:
             self._nothing_new = False
@@ -294,7 +293,8 @@ class ConfirmTarget(VerifyTarget):
         ]
 
     def _without_caption(self, node: ObjectNode) -> Status:
-        """The wait ended without a caption: FAILURE when a rejected twin was seen meanwhile, else SUCCESS."""
+        """The wait ended without a caption: FAILURE (the node rejected) when no detection reached it
+        or a rejected twin was detected meanwhile, else SUCCESS (the detection stands)."""
         name = self.target.name
         wait = self.confirm.caption_wait_s
         if self.confirm.reject_if_not_redetected and node.observations <= self._seen_before.get(
