@@ -1,4 +1,4 @@
-"""Mapping benchmark: vectorised scan integration vs a per-beam numpy rasteriser.
+"""Mapping benchmark: scan integration vs a per-beam numpy rasteriser, and the two casters.
 
 Workload: a 1000 x 1000 grid at 0.05 m (a 50 m square) holding a walled random-rectangles world
 (about one box per 40 m^2, 0.3-4 m sides). A 360-degree LiDAR (max range 20 m) at a few free
@@ -10,6 +10,10 @@ ranges up to 20 m (the worst case for the block decisions: neighbouring beams en
 distances). Ours is timed on fresh copies of the map as it stood before each frame, so every timed
 call sees its frame for the first time; ``ours_ms`` is the wall-clock median, ``ours_cpu_ms`` the
 process-time median (the two differ when other work shares the cores).
+
+Two more records time :func:`memory.occupancy.cast_rays` on the same frames with each rasteriser:
+``auto`` (ours) against the block caster alone (peer), with the beam walk's time in ``walk_ms``,
+for a 720-beam LiDAR on a 0.1 m grid (the robots' case) and 5000 beams on a 0.05 m grid (dense).
 
 The peer is also the reference of the property tests: it rasterises each beam on its own by
 densely sampling the segment, taking every cell within one cell of a sample as a candidate and
@@ -26,7 +30,15 @@ import numpy as np
 import numpy.typing as npt
 
 from benchmarks.common import BenchRecord, percentile
-from memory.occupancy import GridUpdate, OccupancyGrid, beam_directions, beam_reach, sorted_unique
+from memory.occupancy import (
+    Caster,
+    GridUpdate,
+    OccupancyGrid,
+    beam_directions,
+    beam_reach,
+    cast_rays,
+    sorted_unique,
+)
 
 RESOLUTION_M = 0.05
 GRID_CELLS = 1000
@@ -251,11 +263,45 @@ def _record(n_beams: int, uniform: bool, quick: bool, seed: int, goal: bool = Fa
     )
 
 
+def _caster_record(n_beams: int, resolution_m: float, quick: bool, seed: int) -> BenchRecord:
+    """The two rasterisers on the same frames: ``auto`` (ours) against the block caster alone (peer)."""
+    frames = _frames(n_beams, 2 if quick else 6, False, seed)
+    cells = round(GRID_CELLS * RESOLUTION_M / resolution_m)
+    grid = OccupancyGrid((cells, cells), resolution_m, (0.0, 0.0))
+    casters: tuple[Caster, ...] = ("auto", "walk", "blocks")
+    timings: dict[str, list[float]] = {caster: [] for caster in casters}
+    identical = True
+    for o, a, r in frames:
+        results = {}
+        for caster in casters:
+            cast_rays(grid, o, a, r, MAX_RANGE_M, caster)  # warm-up (and the walk's compilation)
+            t0 = time.perf_counter()
+            results[caster] = cast_rays(grid, o, a, r, MAX_RANGE_M, caster)
+            timings[caster].append((time.perf_counter() - t0) * 1000.0)
+        base = results["blocks"]
+        identical &= all(np.array_equal(base[k], res[k]) for res in results.values() for k in (0, 1))
+    return BenchRecord(
+        name="mapping",
+        workload=f"{n_beams} beams -> {cells}^2 grid @ {resolution_m} m, caster choice",
+        ours_ms=statistics.median(timings["auto"]),
+        peer="block caster alone",
+        peer_ms=statistics.median(timings["blocks"]),
+        extra={
+            "walk_ms": round(statistics.median(timings["walk"]), 3),
+            "frames": len(frames),
+            "identical": identical,
+        },
+    )
+
+
 def run(quick: bool = False) -> list[BenchRecord]:
-    """The benchmark records: 1440 and 20,000 beams in the rectangles world, 20,000 uniform ranges."""
+    """The benchmark records: 1440 and 20,000 beams in the rectangles world, 20,000 uniform ranges,
+    and the caster choice for the robots' 720-beam LiDAR on 0.1 m and 0.05 m grids."""
     n_small, n_big = (720, 1000) if quick else (1440, 20000)
     return [
         _record(n_small, uniform=False, quick=quick, seed=1),
         _record(n_big, uniform=False, quick=quick, seed=2, goal=True),
         _record(n_big, uniform=True, quick=quick, seed=3),
+        _caster_record(720, 0.1, quick, seed=4),
+        _caster_record(720 if quick else 5000, 0.05, quick, seed=5),
     ]

@@ -24,7 +24,11 @@ Evidence is kept as float32 log-odds per cell and the state is recomputed from i
   dropped. Per update each cell gets at most one hit or one miss, never both: a cell hit by any
   beam of the update gets no miss. Cells outside the grid are ignored.
 
-The vectorised caster never walks the beams one by one. It sorts the beams by angle and decides
+Two rasterisers give the same cells; :func:`cast_rays` takes the one estimated cheaper. The beam
+walk (:mod:`memory.beam_walk`, compiled) follows each beam cell to cell: its work grows with the
+cells the beams cross, so it is the fast one for a robot's LiDAR (hundreds of beams). The block
+caster (:class:`_Caster`, vectorised numpy) wins for dense scans (thousands of beams) over a small
+area. It never walks the beams one by one: it sorts the beams by angle and decides
 whole square blocks of cells at once: a block is certainly missed when every beam through it
 reaches beyond its far corner and the beams are denser than its cells, certainly untouched when
 no beam through it reaches its near corner, and otherwise split (16 -> 4 -> 1 cells). Only the
@@ -37,10 +41,12 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Literal
 
 import numpy as np
 import numpy.typing as npt
 
+from memory.beam_walk import WalkBuffers, walk_beams
 from memory.types import LaserScan, Observation, Pose2D
 
 UNKNOWN = -1
@@ -160,6 +166,7 @@ class OccupancyGrid:
         self.state: npt.NDArray[np.int8] = np.full(shape, UNKNOWN, dtype=np.int8)
         self.log_odds: npt.NDArray[np.float32] = np.zeros(shape, dtype=np.float32)
         self._scratch = _Scratch()  # work buffers of the ray caster, reused between scans
+        self._walk: WalkBuffers | None = None  # work arrays of the beam walk, made on first use
 
     @classmethod
     def from_bounds(
@@ -251,6 +258,12 @@ class OccupancyGrid:
         return other
 
     # ------------------------------------------------------------------ integration
+
+    def _walk_buffers(self) -> WalkBuffers:
+        """The beam walk's work arrays for this grid (made on first use, then reused)."""
+        if self._walk is None:
+            self._walk = WalkBuffers(self.state.size)
+        return self._walk
 
     def integrate(self, observation: Observation) -> GridUpdate:
         """Integrate the LiDAR scan of one observation (see :meth:`integrate_scan`)."""
@@ -389,18 +402,33 @@ def beam_reach(ranges: FloatArray, max_range: float) -> tuple[BoolArray, FloatAr
     return valid, reach, has_hit
 
 
+Caster = Literal["auto", "walk", "blocks"]
+"""How a scan is rasterised: ``walk`` (each beam cell to cell, :mod:`memory.beam_walk`), ``blocks``
+(block decisions, :class:`_Caster`) or ``auto`` (the one estimated cheaper). All give the same cells."""
+
+# ``auto`` walks the beams unless they are denser than a fifth of a cell apart at their mean reach
+# (taking them as spread over a full turn): the walk's work grows with beams x reach / cell, the
+# block decisions' with the area, so dense fans are cheaper in blocks. Measured with
+# ``python -m benchmarks mapping`` and on 200 factory scans (720 beams, 0.1 m cells, spacing about
+# 0.5-1 cell): the walk was 4x faster on every scan; 5000 beams on 0.05 m cells (0.15 cell) were
+# 1.3x faster in blocks.
+WALK_MIN_BEAM_SPACING_CELLS = 0.2
+
+
 def cast_rays(
     grid: OccupancyGrid,
     origin_xy: tuple[float, float] | npt.ArrayLike,
     angles_map_frame: npt.ArrayLike,
     ranges: npt.ArrayLike,
     max_range: float,
+    caster: Caster = "auto",
 ) -> tuple[IntArray, IntArray]:
     """The cells one scan hits and misses, as disjoint sorted flat indices ``row * W + col``.
 
     Geometry and rules are those of the module docstring; nothing in ``grid`` is modified.
+    ``caster`` chooses the rasteriser (the cells do not depend on it).
     """
-    hits, misses = _cast(grid, origin_xy, angles_map_frame, ranges, max_range)
+    hits, misses = _cast(grid, origin_xy, angles_map_frame, ranges, max_range, caster)
     return hits, np.sort(misses)
 
 
@@ -410,6 +438,7 @@ def _cast(
     angles_map_frame: npt.ArrayLike,
     ranges: npt.ArrayLike,
     max_range: float,
+    caster: Caster = "auto",
 ) -> tuple[IntArray, IntArray]:
     """:func:`cast_rays` with the misses in no particular order."""
     angles = np.asarray(angles_map_frame, dtype=np.float64).reshape(-1)
@@ -418,6 +447,8 @@ def _cast(
         raise ValueError(f"angles and ranges must have the same length, got {angles.shape} and {rng.shape}")
     if not max_range > 0:
         raise ValueError(f"max_range must be > 0 m, got {max_range}")
+    if caster not in ("auto", "walk", "blocks"):
+        raise ValueError(f"caster must be 'auto', 'walk' or 'blocks', got {caster!r}")
     ox, oy = (float(v) for v in np.asarray(origin_xy, dtype=np.float64).reshape(2))
     if not (math.isfinite(ox) and math.isfinite(oy)):
         raise ValueError(f"origin_xy must be finite metres, got {origin_xy!r}")
@@ -427,8 +458,39 @@ def _cast(
     empty = np.zeros(0, dtype=np.int64)
     if not valid.any():
         return empty, empty
-    caster = _Caster(grid, ox, oy, ux_all[valid], uy_all[valid], reach_all[valid], hit_all[valid])
-    return caster.run()
+    ux, uy, reach, has_hit = ux_all[valid], uy_all[valid], reach_all[valid], hit_all[valid]
+    if caster == "auto":
+        spacing_m = 2.0 * math.pi * float(reach.mean()) / reach.size
+        caster = "walk" if spacing_m >= WALK_MIN_BEAM_SPACING_CELLS * grid.resolution else "blocks"
+    if caster == "walk":
+        return walk_beams(
+            grid.shape, grid.resolution, grid.origin, (ox, oy), ux, uy, reach, has_hit, grid._walk_buffers()
+        )
+    return _Caster(grid, ox, oy, ux, uy, reach, has_hit).run()
+
+
+def _beam_box(
+    shape: tuple[int, int],
+    res: float,
+    grid_origin: tuple[float, float],
+    ox: float,
+    oy: float,
+    ux: FloatArray,
+    uy: FloatArray,
+    reach: FloatArray,
+) -> tuple[int, int, int, int] | None:
+    """Grid cell range ``[r_lo, r_hi) x [c_lo, c_hi)`` holding every beam segment, or None if off-grid."""
+    h, w = shape
+    gx, gy = grid_origin
+    ex = ox + reach * ux
+    ey = oy + reach * uy
+    c_lo = max(math.floor((min(float(ex.min()), ox) - gx) / res) - 1, 0)
+    c_hi = min(math.floor((max(float(ex.max()), ox) - gx) / res) + 2, w)
+    r_lo = max(math.floor((min(float(ey.min()), oy) - gy) / res) - 1, 0)
+    r_hi = min(math.floor((max(float(ey.max()), oy) - gy) / res) + 2, h)
+    if c_lo >= c_hi or r_lo >= r_hi:
+        return None
+    return r_lo, r_hi, c_lo, c_hi
 
 
 class _Scratch:
@@ -634,17 +696,9 @@ class _Caster:
 
     def _bounding_box(self) -> tuple[int, int, int, int] | None:
         """Grid cell range ``[r_lo, r_hi) x [c_lo, c_hi)`` holding every beam segment, or None if off-grid."""
-        ex = self.ox + self.reach * self.ux
-        ey = self.oy + self.reach * self.uy
-        c_lo = math.floor((min(float(ex.min()), self.ox) - self.gx) / self.res) - 1
-        c_hi = math.floor((max(float(ex.max()), self.ox) - self.gx) / self.res) + 2
-        r_lo = math.floor((min(float(ey.min()), self.oy) - self.gy) / self.res) - 1
-        r_hi = math.floor((max(float(ey.max()), self.oy) - self.gy) / self.res) + 2
-        c_lo, c_hi = max(c_lo, 0), min(c_hi, self.w)
-        r_lo, r_hi = max(r_lo, 0), min(r_hi, self.h)
-        if c_lo >= c_hi or r_lo >= r_hi:
-            return None
-        return r_lo, r_hi, c_lo, c_hi
+        return _beam_box(
+            (self.h, self.w), self.res, (self.gx, self.gy), self.ox, self.oy, self.ux, self.uy, self.reach
+        )
 
     def _x_offset(self, col: IntArray) -> FloatArray:
         """Map-frame x of the left boundary of column ``col`` minus the origin x, metres."""

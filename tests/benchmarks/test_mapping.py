@@ -12,7 +12,7 @@ from benchmarks import mapping as bench
 
 def test_quick_run_reports_identical_maps_in_the_record_format() -> None:
     records = bench.run(quick=True)
-    assert len(records) == 3
+    assert len(records) == 5
     for record in records:
         data = record.to_json()
         json.dumps(data)  # JSON-ready, goal_met None included
@@ -20,15 +20,19 @@ def test_quick_run_reports_identical_maps_in_the_record_format() -> None:
         assert data["name"] == "mapping"
         assert data["ours_ms"] > 0 and data["peer_ms"] > 0
         assert data["ratio"] == data["peer_ms"] / data["ours_ms"]
-        extra = data["extra"]
-        assert extra["identical"] is True
+        assert data["extra"]["identical"] is True
+    integration, casters = records[:3], records[3:]
+    for record in integration:
+        extra = record.extra
         assert extra["changed_identical"] is True
         assert extra["cells_known"] > 1000
         assert 0.0 < extra["mean_reach_m"] <= bench.MAX_RANGE_M
+    for record in casters:
+        assert record.peer == "block caster alone" and record.extra["walk_ms"] > 0
     goal = [r.extra for r in records if "goal_ms" in r.extra]
     assert len(goal) == 1 and goal[0]["goal_ms"] == bench.GOAL_MS
     assert goal[0]["goal_met"] is None  # quick workloads do not judge the goal
-    assert {r.extra["ranges"] for r in records} == {
+    assert {r.extra["ranges"] for r in integration} == {
         "random-rectangles world, max 20 m",
         "uniform(0, 20 m)",
     }

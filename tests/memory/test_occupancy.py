@@ -14,6 +14,7 @@ from memory.occupancy import (
     FREE,
     OCCUPIED,
     UNKNOWN,
+    Caster,
     GridUpdate,
     OccupancyGrid,
     OccupancyParams,
@@ -24,6 +25,7 @@ from memory.types import LaserScan, Observation, Pose2D
 
 HIT = np.float32(0.85)
 MISS = np.float32(-0.4)
+CASTERS: tuple[Caster, ...] = ("auto", "walk", "blocks")
 
 
 def _cells(grid: OccupancyGrid, state: int) -> set[tuple[int, int]]:
@@ -284,27 +286,56 @@ def test_changed_region_is_exact_and_repeat_is_idempotent() -> None:
     assert (again.rows, again.cols) == (update.rows, update.cols)
 
 
-def test_dense_scan_matches_the_per_beam_reference() -> None:
+@pytest.mark.parametrize("caster", CASTERS)
+def test_dense_scan_matches_the_per_beam_reference(caster: Caster) -> None:
     # Thousands of beams over a fine grid: the whole-block decisions carry most of the area.
     grid = OccupancyGrid((200, 200), 0.05, (0.0, 0.0))
     origin, angles, ranges = _boxes_scan(2500, 1)
-    hits, misses = cast_rays(grid, origin, angles, ranges, 6.0)
+    hits, misses = cast_rays(grid, origin, angles, ranges, 6.0, caster)
     ref_hits, ref_misses = reference_cast_rays(grid, origin, angles, ranges, 6.0)
     assert hits.tolist() == ref_hits.tolist()
     assert misses.tolist() == ref_misses.tolist()
     assert len(misses) > 5000
 
 
-def test_rays_from_grid_corners_and_axes_match_the_reference() -> None:
+@pytest.mark.parametrize("caster", CASTERS)
+def test_rays_from_grid_corners_and_axes_match_the_reference(caster: Caster) -> None:
     # Exact corners and axis-parallel beams: the tie-break rules must agree cell for cell.
     grid = OccupancyGrid((12, 12), 1.0, (-6.0, -6.0))
     angles = np.concatenate([np.arange(8) * math.pi / 4, np.arange(8) * math.pi / 4 + 1e-12])
     ranges = np.array([3.0, 2.0 * math.sqrt(2), 4.0, math.inf] * 4)
     for origin in [(0.0, 0.0), (0.5, 0.5), (0.5, 0.0), (-6.0, -6.0)]:
-        hits, misses = cast_rays(grid, origin, angles, ranges, 5.0)
+        hits, misses = cast_rays(grid, origin, angles, ranges, 5.0, caster)
         ref_hits, ref_misses = reference_cast_rays(grid, origin, angles, ranges, 5.0)
         assert hits.tolist() == ref_hits.tolist(), origin
         assert misses.tolist() == ref_misses.tolist(), origin
+
+
+def test_auto_walks_a_sparse_scan_and_decides_blocks_for_a_dense_one(monkeypatch: pytest.MonkeyPatch) -> None:
+    import memory.occupancy as occupancy
+
+    walked: list[int] = []
+    real_walk = occupancy.walk_beams
+
+    def counting_walk(*args: object, **kwargs: object) -> tuple[np.ndarray, np.ndarray]:
+        walked.append(1)
+        return real_walk(*args, **kwargs)  # type: ignore[arg-type]
+
+    monkeypatch.setattr(occupancy, "walk_beams", counting_walk)
+    grid = OccupancyGrid((200, 200), 0.05, (0.0, 0.0))
+    for n_beams, expect_walk in ((120, True), (6000, False)):
+        walked.clear()
+        origin, angles, ranges = _boxes_scan(n_beams, 1)
+        hits, misses = cast_rays(grid, origin, angles, ranges, 6.0)
+        ref_hits, ref_misses = reference_cast_rays(grid, origin, angles, ranges, 6.0)
+        assert bool(walked) is expect_walk, n_beams
+        assert hits.tolist() == ref_hits.tolist() and misses.tolist() == ref_misses.tolist()
+
+
+def test_unknown_caster_is_rejected() -> None:
+    grid = OccupancyGrid((4, 4), 1.0)
+    with pytest.raises(ValueError, match="caster"):
+        cast_rays(grid, (1.0, 1.0), [0.0], [1.0], 5.0, "bresenham")  # type: ignore[arg-type]
 
 
 @st.composite
@@ -338,13 +369,13 @@ def _scans(draw: st.DrawFn) -> tuple[OccupancyGrid, tuple[float, float], np.ndar
     return grid, (ox, oy), angles, ranges, max_range
 
 
-@given(_scans())
-@settings(max_examples=60, deadline=None)
-def test_vectorised_cast_equals_per_beam_reference(
-    scan: tuple[OccupancyGrid, tuple[float, float], np.ndarray, np.ndarray, float],
+@given(_scans(), st.sampled_from(CASTERS))
+@settings(max_examples=80, deadline=None)
+def test_every_caster_equals_the_per_beam_reference(
+    scan: tuple[OccupancyGrid, tuple[float, float], np.ndarray, np.ndarray, float], caster: Caster
 ) -> None:
     grid, origin, angles, ranges, max_range = scan
-    hits, misses = cast_rays(grid, origin, angles, ranges, max_range)
+    hits, misses = cast_rays(grid, origin, angles, ranges, max_range, caster)
     ref_hits, ref_misses = reference_cast_rays(grid, origin, angles, ranges, max_range)
     assert hits.tolist() == ref_hits.tolist()
     assert misses.tolist() == ref_misses.tolist()
@@ -372,9 +403,10 @@ def test_integration_sequence_equals_reference(
     seed=st.integers(0, 2**31),
     res=st.sampled_from([0.05, 0.1]),
     uniform=st.booleans(),
+    caster=st.sampled_from(CASTERS),
 )
-@settings(max_examples=8, deadline=None)
-def test_dense_random_scans_equal_reference(n: int, seed: int, res: float, uniform: bool) -> None:
+@settings(max_examples=10, deadline=None)
+def test_dense_random_scans_equal_reference(n: int, seed: int, res: float, uniform: bool, caster: Caster) -> None:
     # Dense fans over 64-96 cell grids: whole 16- and 4-cell blocks get decided at once here.
     rng = np.random.default_rng(seed)
     side = int(rng.integers(64, 97))
@@ -388,7 +420,7 @@ def test_dense_random_scans_equal_reference(n: int, seed: int, res: float, unifo
         lo = rng.uniform(0.0, side * res, size=(6, 2))
         boxes = np.hstack([lo, lo + rng.uniform(0.2, 1.5, size=(6, 2))])
         ranges = cast_against_boxes(boxes, origin, angles, max_range)
-    hits, misses = cast_rays(grid, origin, angles, ranges, max_range)
+    hits, misses = cast_rays(grid, origin, angles, ranges, max_range, caster)
     ref_hits, ref_misses = reference_cast_rays(grid, origin, angles, ranges, max_range)
     assert hits.tolist() == ref_hits.tolist()
     assert misses.tolist() == ref_misses.tolist()

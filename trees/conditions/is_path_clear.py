@@ -27,18 +27,31 @@ def resample_polyline(path: npt.NDArray[np.float64], step_m: float) -> npt.NDArr
 def blocked_points(
     grid: OccupancyGrid, points_xy: npt.NDArray[np.float64], clearance_m: float
 ) -> npt.NDArray[np.bool_]:
-    """``(N,)`` True where the centre of an OCCUPIED cell lies within ``clearance_m`` of the point."""
+    """``(N,)`` True where the centre of an OCCUPIED cell lies within ``clearance_m`` of the point.
+
+    Only cells whose centre can lie that close are looked at (a point is at most half a cell
+    diagonal from its own cell's centre), and distances are computed for occupied ones alone.
+    """
     points_xy = np.asarray(points_xy, dtype=np.float64).reshape(-1, 2)
-    r = int(np.ceil(clearance_m / grid.resolution)) + 1
+    blocked = np.zeros(len(points_xy), dtype=bool)
+    if len(points_xy) == 0:
+        return blocked
+    res = grid.resolution
+    r = int(np.ceil(clearance_m / res)) + 1
     dr, dc = np.mgrid[-r : r + 1, -r : r + 1]
     offsets = np.stack([dr.ravel(), dc.ravel()], axis=1)
+    offsets = offsets[np.hypot(offsets[:, 0], offsets[:, 1]) * res <= clearance_m + res * np.sqrt(2.0)]
     cells = grid.world_to_cell(points_xy)[:, None, :] + offsets[None, :, :]
-    near = np.linalg.norm(grid.cell_to_world(cells) - points_xy[:, None, :], axis=2) <= clearance_m
     inside = grid.in_bounds(cells)
     rows = np.clip(cells[..., 0], 0, grid.shape[0] - 1)
     cols = np.clip(cells[..., 1], 0, grid.shape[1] - 1)
-    hit = (grid.state[rows, cols] == OCCUPIED) & inside & near
-    return np.asarray(hit.any(axis=1), dtype=bool)
+    point, offset = np.nonzero((grid.state[rows, cols] == OCCUPIED) & inside)
+    if point.size == 0:
+        return blocked
+    centres = grid.cell_to_world(cells[point, offset])
+    near = np.hypot(*(centres - points_xy[point]).T) <= clearance_m
+    blocked[point[near]] = True
+    return blocked
 
 
 class IsPathClear(MissionBehaviour):

@@ -43,3 +43,18 @@ def test_blocked_points_respects_grid_edges(make_ctx) -> None:
     ctx.grid.state[0, 0] = OCCUPIED
     hit = blocked_points(ctx.grid, np.array([[0.05, 0.05], [5.0, 5.0], [-3.0, -3.0]]), 0.2)
     assert hit.tolist() == [True, False, False]
+
+
+def test_blocked_points_equals_a_brute_force_check_over_every_occupied_cell() -> None:
+    from memory.occupancy import OccupancyGrid
+
+    rng = np.random.default_rng(3)
+    for res, clearance in ((0.1, 0.25), (0.05, 0.3), (0.2, 0.1), (0.1, 0.0)):
+        grid = OccupancyGrid((40, 50), res, (-1.0, -2.0))
+        grid.state[rng.random(grid.shape) < 0.03] = OCCUPIED
+        points = rng.uniform([-1.5, -2.5], [-1.0 + 50 * res + 0.5, -2.0 + 40 * res + 0.5], size=(300, 2))
+        centres = grid.cell_to_world(np.argwhere(grid.state == OCCUPIED))
+        distance = np.linalg.norm(points[:, None, :] - centres[None, :, :], axis=2)
+        expected = (distance <= clearance).any(axis=1)
+        assert blocked_points(grid, points, clearance).tolist() == expected.tolist()
+        assert expected.any() or clearance == 0.0
