@@ -25,7 +25,7 @@ Evidence is kept as float32 log-odds per cell and the state is recomputed from i
   beam of the update gets no miss. Cells outside the grid are ignored.
 
 Two rasterisers give the same cells; :func:`cast_rays` takes the one estimated cheaper. The beam
-walk (:mod:`memory.beam_walk`, compiled) follows each beam cell to cell: its work grows with the
+walk (:mod:`memory.scan_kernels`, compiled) follows each beam cell to cell: its work grows with the
 cells the beams cross, so it is the fast one for a robot's LiDAR (hundreds of beams). The block
 caster (:class:`_Caster`, vectorised numpy) wins for dense scans (thousands of beams) over a small
 area. It never walks the beams one by one: it sorts the beams by angle and decides
@@ -46,7 +46,7 @@ from typing import Literal
 import numpy as np
 import numpy.typing as npt
 
-from memory.beam_walk import WalkBuffers, walk_beams
+from memory.scan_kernels import WalkBuffers, add_evidence, walk_beams
 from memory.types import LaserScan, Observation, Pose2D
 
 UNKNOWN = -1
@@ -334,16 +334,17 @@ class OccupancyGrid:
         for cells, delta in ((hit_flat, p.hit_log_odds), (miss_flat, p.miss_log_odds)):
             if cells.size == 0:
                 continue
-            values = log_odds[cells] + np.float32(delta)
-            np.clip(values, np.float32(p.min_log_odds), np.float32(p.max_log_odds), out=values)
-            log_odds[cells] = values
-            # UNKNOWN -1 + 2 * occupied + free gives the state code (the two never hold together).
-            new = (values > np.float32(p.occupied_threshold)).view(np.int8) * np.int8(2)
-            new += (values < np.float32(p.free_threshold)).view(np.int8)
-            new -= np.int8(1)
-            moved = state[cells] != new
-            state[cells[moved]] = new[moved]
-            flipped.append(cells[moved])
+            out = np.empty(cells.size, dtype=np.int64)
+            count = add_evidence(
+                log_odds,
+                state,
+                np.ascontiguousarray(cells, dtype=np.int64),
+                delta,
+                (p.min_log_odds, p.max_log_odds),
+                (p.occupied_threshold, p.free_threshold),
+                out,
+            )
+            flipped.append(out[:count])
             row_lo, row_hi = min(row_lo, int(cells.min()) // w), max(row_hi, int(cells.max()) // w)
             col = cells % w
             col_lo, col_hi = min(col_lo, int(col.min())), max(col_hi, int(col.max()))
@@ -403,15 +404,17 @@ def beam_reach(ranges: FloatArray, max_range: float) -> tuple[BoolArray, FloatAr
 
 
 Caster = Literal["auto", "walk", "blocks"]
-"""How a scan is rasterised: ``walk`` (each beam cell to cell, :mod:`memory.beam_walk`), ``blocks``
+"""How a scan is rasterised: ``walk`` (each beam cell to cell, :mod:`memory.scan_kernels`), ``blocks``
 (block decisions, :class:`_Caster`) or ``auto`` (the one estimated cheaper). All give the same cells."""
 
-# ``auto`` walks the beams unless they are denser than a fifth of a cell apart at their mean reach
-# (taking them as spread over a full turn): the walk's work grows with beams x reach / cell, the
-# block decisions' with the area, so dense fans are cheaper in blocks. Measured with
-# ``python -m benchmarks mapping`` and on 200 factory scans (720 beams, 0.1 m cells, spacing about
-# 0.5-1 cell): the walk was 4x faster on every scan; 5000 beams on 0.05 m cells (0.15 cell) were
-# 1.3x faster in blocks.
+# ``auto`` walks scans of up to WALK_ALWAYS_BEAMS beams, and denser ones unless their beams are
+# closer than WALK_MIN_BEAM_SPACING_CELLS cells apart at their mean reach (taken as spread over a
+# full turn). The walk's work grows with beams x reach / cell, the block decisions' with the area
+# (plus a cost per beam), so dense fans are cheaper in blocks. Measured (``python -m benchmarks
+# mapping``, and 200 factory scans of 720 beams on 0.1 m cells): the walk was 4-10x faster for
+# 720 and 1440 beams on every scan, 5000 beams on 0.05 m cells (0.15-0.2 cell apart) and 20,000
+# were 1.3x and 3.5x faster in blocks.
+WALK_ALWAYS_BEAMS = 2048
 WALK_MIN_BEAM_SPACING_CELLS = 0.2
 
 
@@ -461,7 +464,8 @@ def _cast(
     ux, uy, reach, has_hit = ux_all[valid], uy_all[valid], reach_all[valid], hit_all[valid]
     if caster == "auto":
         spacing_m = 2.0 * math.pi * float(reach.mean()) / reach.size
-        caster = "walk" if spacing_m >= WALK_MIN_BEAM_SPACING_CELLS * grid.resolution else "blocks"
+        sparse = reach.size <= WALK_ALWAYS_BEAMS or spacing_m >= WALK_MIN_BEAM_SPACING_CELLS * grid.resolution
+        caster = "walk" if sparse else "blocks"
     if caster == "walk":
         return walk_beams(
             grid.shape, grid.resolution, grid.origin, (ox, oy), ux, uy, reach, has_hit, grid._walk_buffers()

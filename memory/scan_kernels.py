@@ -1,4 +1,6 @@
-"""Exact scan rasterisation by walking each beam cell to cell, compiled with numba.
+"""Compiled (numba) kernels of scan integration: the exact beam walk and the log-odds update.
+
+**Beam walk** (:func:`walk_beams`): exact scan rasterisation by walking each beam cell to cell.
 
 The same geometry and rules as :mod:`memory.occupancy` (its module docstring): a beam from ``o``
 along the unit direction ``u`` traverses cell ``(r, c)`` when the open slab interval
@@ -21,6 +23,9 @@ they cover: for the robot's 720-beam LiDAR it is 5-10x cheaper than the block de
 :mod:`memory.occupancy`, for dense scans (thousands of beams) the block decisions win, and
 :func:`memory.occupancy.cast_rays` picks one by the beams' spacing. The numba kernel is compiled
 on first use and cached on disk next to this module (``__pycache__``).
+
+**Evidence** (:func:`add_evidence`): the grid's float32 log-odds update and state recomputation
+for a list of cells, the same arithmetic as numpy's, in one pass.
 """
 
 from __future__ import annotations
@@ -199,3 +204,70 @@ def _walk(
     for k in range(n_hit):
         flags[hits[k]] = 0
     return n_hit, kept
+
+
+def add_evidence(
+    log_odds: npt.NDArray[np.float32],
+    state: npt.NDArray[np.int8],
+    cells: IntArray,
+    delta: float,
+    clamp: tuple[float, float],
+    thresholds: tuple[float, float],
+    flipped: IntArray,
+) -> int:
+    """Add ``delta`` log-odds to each of ``cells`` (flat, distinct) and recompute their state in place.
+
+    The arithmetic is float32 as in numpy (``log_odds[cells] + float32(delta)``, clipped to
+    ``clamp``); a cell is OCCUPIED (1) above ``thresholds[0]``, FREE (0) below ``thresholds[1]``,
+    else UNKNOWN (-1).
+
+    Args:
+        log_odds, state: the grid's flat float32 evidence and int8 state, modified in place.
+        cells: flat indices of distinct cells.
+        delta: evidence to add, log-odds.
+        clamp: ``(min, max)`` log-odds.
+        thresholds: ``(occupied, free)`` log-odds thresholds.
+        flipped: output buffer of at least ``len(cells)`` entries.
+
+    Returns:
+        How many cells changed state; their indices are ``flipped[:count]``, in ``cells`` order.
+    """
+    return int(
+        _add_evidence(
+            log_odds,
+            state,
+            cells,
+            np.float32(delta),
+            np.float32(clamp[0]),
+            np.float32(clamp[1]),
+            np.float32(thresholds[0]),
+            np.float32(thresholds[1]),
+            flipped,
+        )
+    )
+
+
+@numba.njit(cache=True, nogil=True)  # type: ignore[misc]
+def _add_evidence(
+    log_odds: npt.NDArray[np.float32],
+    state: npt.NDArray[np.int8],
+    cells: IntArray,
+    delta: np.float32,
+    lo: np.float32,
+    hi: np.float32,
+    occupied_above: np.float32,
+    free_below: np.float32,
+    flipped: IntArray,
+) -> int:
+    """:func:`add_evidence` on already-converted scalars."""
+    n = 0
+    for k in range(cells.size):
+        i = cells[k]
+        value = min(max(log_odds[i] + delta, lo), hi)
+        log_odds[i] = value
+        new = np.int8(1) if value > occupied_above else (np.int8(0) if value < free_below else np.int8(-1))
+        if state[i] != new:
+            state[i] = new
+            flipped[n] = i
+            n += 1
+    return n

@@ -1,4 +1,4 @@
-"""Beam walk: hand-traced beams, corners, off-grid origins, buffer reuse, the cell estimate."""
+"""Scan kernels: the beam walk (hand-traced beams, corners, off-grid origins, buffer reuse) and the evidence update."""
 
 from __future__ import annotations
 
@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 from benchmarks.mapping import reference_cast_rays
-from memory.beam_walk import WalkBuffers, walk_beams
 from memory.occupancy import OccupancyGrid, beam_directions, beam_reach
+from memory.scan_kernels import WalkBuffers, add_evidence, walk_beams
 
 
 def _walk(
@@ -83,3 +83,20 @@ def test_buffers_of_another_grid_are_rejected() -> None:
     grid = OccupancyGrid((10, 10), 1.0)
     with pytest.raises(ValueError, match="buffers hold 50 cells"):
         _walk(grid, (0.5, 0.5), [0.0], [2.0], 20.0, WalkBuffers(50))
+
+
+def test_add_evidence_matches_numpy_float32_arithmetic_and_reports_flips() -> None:
+    rng = np.random.default_rng(0)
+    log_odds = rng.uniform(-2.5, 4.0, 500).astype(np.float32)
+    state = np.where(log_odds > 0, 1, np.where(log_odds < 0, 0, -1)).astype(np.int8)
+    cells = rng.choice(500, 300, replace=False).astype(np.int64)
+    expected = log_odds.copy()
+    expected[cells] = np.clip(expected[cells] + np.float32(-0.4), np.float32(-2.0), np.float32(3.5))
+    expected_state = np.where(expected > 0, 1, np.where(expected < 0, 0, -1)).astype(np.int8)
+    flipped = np.empty(300, dtype=np.int64)
+    before = state.copy()
+    count = add_evidence(log_odds, state, cells, -0.4, (-2.0, 3.5), (0.0, 0.0), flipped)
+    assert np.array_equal(log_odds, expected)  # bit for bit
+    assert np.array_equal(state, expected_state)
+    assert count > 0
+    assert flipped[:count].tolist() == [int(c) for c in cells if before[c] != expected_state[c]]
