@@ -222,11 +222,34 @@ class Camera:
             self.spec.height_m,
         )
 
+    def lens_clearance(self, eye: tuple[float, float, float]) -> float:
+        """Distance from the optical centre ``eye`` (map frame) to the nearest static body, metres.
+
+        Bodies are the world's footprints extruded over their height range (walls, furniture,
+        objects; the robot's own body is not among them); negative inside one.
+        """
+        prints = self.world.footprints
+        if len(prints) == 0:
+            return math.inf
+        flat = prints.signed_distance(eye[0], eye[1])
+        above_or_below = np.maximum(np.maximum(prints.z_min - eye[2], eye[2] - prints.z_max), 0.0)
+        inside = (flat < 0.0) & (above_or_below == 0.0)
+        distance = np.where(inside, flat, np.hypot(np.maximum(flat, 0.0), above_or_below))
+        return float(distance.min())
+
     def render(self, pose: Pose2D, t: float) -> CameraFrame:
-        """Render the view from the robot at ``pose``, stamped with time ``t`` seconds."""
+        """Render the view from the robot at ``pose``, stamped with time ``t`` seconds.
+
+        A lens closer to a body than the near clipping plane (the robot pressed against a wall
+        with this camera) sees that body only: the frame is blank (no floor, no object) at that
+        distance, since the renderer would clip the body away and show what lies behind it.
+        """
         spec = self.spec
         yaw = pose.yaw + spec.yaw_offset_rad
         eye = self.optical_centre(pose)
+        clearance = self.lens_clearance(eye)
+        if clearance < spec.near_m:
+            return self._blocked_frame(eye, yaw, t, max(clearance, 0.0))
         forward = (
             math.cos(spec.pitch_rad) * math.cos(yaw),
             math.cos(spec.pitch_rad) * math.sin(yaw),
@@ -267,6 +290,23 @@ class Camera:
             pitch=spec.pitch_rad,
         )
 
+    def _blocked_frame(
+        self, eye: tuple[float, float, float], yaw: float, t: float, distance_m: float
+    ) -> CameraFrame:
+        """The frame of a lens against a body: that body's grey at ``distance_m`` everywhere."""
+        h, w = self.spec.height_px, self.spec.width_px
+        return CameraFrame(
+            name=self.spec.name,
+            t=t,
+            rgb=np.full((h, w, 3), BLOCKED_RGB, dtype=np.uint8),
+            depth=np.full((h, w), distance_m, dtype=np.float32),
+            segmentation=np.full((h, w), -1, dtype=np.int32),
+            intrinsics=self.intrinsics,
+            position=eye,
+            yaw=math.atan2(math.sin(yaw), math.cos(yaw)),
+            pitch=self.spec.pitch_rad,
+        )
+
     def _paint_floor(
         self,
         empty: npt.NDArray[np.bool_],
@@ -292,6 +332,8 @@ class Camera:
         rgb[rows, cols] = FLOOR_RGB
 
 
+# What a lens pressed against a body shows (a dark grey; the body's own colour does not matter).
+BLOCKED_RGB = np.array([40, 40, 40], dtype=np.uint8)
 # The renderer's light dims a horizontal face to 0.934 of its colour (measured).
 FLOOR_RGB = np.array([round(0.934 * 255 * v) for v in FLOOR_COLOR], dtype=np.uint8)
 

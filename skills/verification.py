@@ -189,13 +189,13 @@ class VerificationResult:
         return self.outcome == VerificationOutcome.VERIFIED
 
 
-def symbolic_filter(graph: SceneGraph, target: TargetLike | str, k: int = 3) -> list[ObjectNode]:
+def symbolic_filter(graph: SceneGraph, target: TargetLike | str, k: int | None = 3) -> list[ObjectNode]:
     """Top-``k`` object nodes for ``target`` by detection confidence (the paper's symbolic filtering).
 
     Args:
         graph: the scene graph.
         target: the target, or a bare name (its own prompt).
-        k: how many to propose.
+        k: how many to propose (None: every node that scores).
 
     Returns:
         Nodes, best first; reported nodes and nodes rejected for this target are left out.

@@ -207,3 +207,27 @@ def test_rendering_is_deterministic_across_worlds() -> None:
             frames.append(Camera(world, FLAT).render(Pose2D(3.0, 4.5, 0.1), 0.0))
     assert np.array_equal(frames[0].rgb, frames[1].rgb)
     assert np.array_equal(frames[0].depth, frames[1].depth)
+
+
+def test_a_lens_against_a_wall_sees_the_wall_not_what_lies_behind_it(monkeypatch: pytest.MonkeyPatch) -> None:
+    # An inner wall x = 4.9..5.1 and the red box behind it at x = 6; the lens 0.03 m before the
+    # wall is inside the near clipping plane (0.05 m), which would cut the wall away.
+    walls = (*room().walls, Wall(5.0, 0.5, 5.0, 7.5))
+    box = SceneObject("box_1", "box", (6.0, 4.0), (0.4, 0.4, 0.8), (0.9, 0.1, 0.1))
+    scene = Scene("split room", "indoor", (0.0, 0.0, 10.0, 8.0), (1.0, 1.0, 0.0), walls=walls, objects=(box,))
+    with SimWorld(scene) as world:
+        cam = Camera(world, FLAT)
+        face = 5.0 - T / 2
+        pressed = cam.render(Pose2D(face - 0.03, 4.0, 0.0), t=0.0)
+        assert cam.lens_clearance(pressed.position) == pytest.approx(0.03)
+        assert not (pressed.segmentation >= 0).any()
+        assert np.allclose(pressed.depth, 0.03) and (pressed.rgb == 40).all()
+        near = cam.render(Pose2D(face - 0.3, 4.0, 0.0), t=0.0)  # a normal view of the wall
+        assert not (near.segmentation >= 0).any()
+        assert np.isfinite(near.depth).all() and np.allclose(near.depth[60, 80], 0.3, atol=0.02)
+        # Why the check exists: rendered as is, the clipped wall shows the box behind it.
+        monkeypatch.setattr(cam, "lens_clearance", lambda eye: math.inf)
+        assert (cam.render(Pose2D(face - 0.03, 4.0, 0.0), t=0.0).segmentation == 0).sum() > 100
+        monkeypatch.undo()
+        away = cam.render(Pose2D(2.0, 4.0, 0.0), t=0.0)  # clear of every wall: rendered
+        assert away.rgb.std() > 0 and np.allclose(away.depth[60, 80], face - 2.0, atol=0.02)

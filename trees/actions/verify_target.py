@@ -116,8 +116,13 @@ class VerifyTarget(MissionBehaviour):
         semantic = self.ctx.need_semantic()
         self.clear(self.ctx.keys.verified)
         k = self.params.top_k
-        nodes = symbolic_filter(semantic.graph, self.target, k if self.ready is None else 4 * k)
-        self._submit([n for n in nodes if self.ready is None or self.ready(n)][:k])
+        if self.ready is None:
+            self._submit(symbolic_filter(semantic.graph, self.target, k))
+            return
+        # The ready nodes among all of the filter's: a cap before ``ready`` could leave out the
+        # very node the planner went for, behind many weak far-off detections.
+        nodes = symbolic_filter(semantic.graph, self.target, k=None)
+        self._submit([n for n in nodes if self.ready(n)][:k])
 
     def _submit(self, nodes: list[ObjectNode]) -> None:
         """Start the verifier call on ``nodes`` (none: the leaf will fail)."""

@@ -279,13 +279,28 @@ def test_ready_filters_the_candidates_before_top_k(make_ctx) -> None:
     leaf = VerifyTarget(ctx, UMBRELLA, captioned, ready=lambda node: bool(node.caption))
     assert _run(leaf, ctx, 1) == [Status.SUCCESS]
     assert captioned.shown == [["obj_1", "obj_2"]]
-    # With top_k = 1 the filter still looks past the best nodes (up to 4 k) for a ready one.
+    # With top_k = 1 the filter still looks past the best nodes for a ready one.
     ctx, _, _ = _setup(make_ctx)
     weakest = RecordingVerifier(_answer("obj_3", {"obj_3": 0.8}))
     params = VerifyTargetParams(top_k=1)
     leaf = VerifyTarget(ctx, UMBRELLA, weakest, params, ready=lambda node: node.node_id == "obj_3")
     assert _run(leaf, ctx, 1) == [Status.SUCCESS]
     assert weakest.shown == [["obj_3"]] and _verified(ctx).node_id == "obj_3"
+
+
+def test_a_ready_node_behind_many_unready_stronger_ones_is_still_proposed(make_ctx) -> None:
+    # Twenty far-off detections outrank the one node seen close up (the planner's choice).
+    ctx, _, _ = _setup(make_ctx)
+    graph = ctx.semantic.graph
+    for i in range(20):
+        far = Detection("umbrella", 0.95, (0, 0, 1, 1), 20, (10.0 + 3.0 * i, 30.0, 0.5), 9.0,
+                        DetectionRegion(0.0, 0.1, 0.95), "front", float(i))
+        graph.integrate([far], Pose2D(10.0 + 3.0 * i, 21.0, 1.57))
+    assert len(graph.objects()) == 23
+    verifier = RecordingVerifier(_answer("obj_3", {"obj_3": 0.8}))
+    leaf = VerifyTarget(ctx, UMBRELLA, verifier, VerifyTargetParams(top_k=1), ready=lambda n: n.node_id == "obj_3")
+    assert _run(leaf, ctx, 1) == [Status.SUCCESS]
+    assert verifier.shown == [["obj_3"]]
 
 
 def test_no_ready_candidate_fails_without_calling_the_verifier(make_ctx) -> None:
