@@ -1,6 +1,6 @@
 """Target-set accuracy of a reasoner's first plan on the seen and unseen instruction sets.
 
-``python -m executive.reasoner_eval [--json FILE] [--set seen|unseen|blind|blind2|dev2|all]`` prints
+``python -m executive.reasoner_eval [--json FILE] [--set seen|unseen|blind|blind2|dev2|dev3|all]`` prints
 each set's accuracy, the per-kind breakdown, every failure and the decomposition latency.
 
 Definitions (also in docs/reasoner.md):
@@ -48,6 +48,7 @@ SETS = {
     "blind": EVAL_DIR / "unseen_blind.yaml",
     "blind2": EVAL_DIR / "unseen_blind2.yaml",
     "dev2": EVAL_DIR / "unseen_dev2.yaml",
+    "dev3": EVAL_DIR / "unseen_dev3.yaml",
 }
 """The instruction sets: ``seen`` (the knowledge base's own kinds), ``unseen`` (concepts outside
 it, written before tuning but read since: a development set now), ``blind`` (written on
@@ -55,7 +56,9 @@ it, written before tuning but read since: a development set now), ``blind`` (wri
 ``blind2`` (a second blind set, written the same way in a later session, after ``blind`` had been
 run several times for its totals; never used for tuning), ``dev2`` (a second development set
 of everyday concepts outside the knowledge base, written before it was first measured; read and
-used for tuning like ``unseen``)."""
+used for tuning like ``unseen``), ``dev3`` (a third development set over the domains of the
+broadened knowledge base, written before that knowledge and before it was first measured; read and
+used for development)."""
 HELD_OUT = frozenset({"blind", "blind2"})
 """Sets whose failures are not printed (only their totals), so reading them cannot tune the reasoner;
 ``--show-held-out-failures`` prints them anyway."""

@@ -34,6 +34,7 @@ from __future__ import annotations
 
 import itertools
 import logging
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -53,11 +54,12 @@ from executive.reasoners.knowledge import (
     ContextObject,
     KnowledgeBase,
     LexicalIndex,
+    Mention,
     default_knowledge,
 )
 from executive.reasoners.protocol import Candidate, ReasonerError, Verification
 from executive.reasoners.symbolic import advance, next_subtasks
-from executive.reasoners.text import STOP_WORDS, content_stems, key_of, plain_words, stem, tokenize
+from executive.reasoners.text import STOP_WORDS, content_stems, key_of, plain_words, singular, stem, tokenize
 from skills.embeddings import Embedder, Vectors, cosine, shared_embedder
 
 _LOG = logging.getLogger(__name__)
@@ -107,6 +109,10 @@ class EmbeddedReasonerParams:
         verb_weight: query weight of a purpose's verb ("to *blend* fruit"), against 1.0 for the
             request's own words and ``context_word_weight`` for the rest of the instruction.
         context_word_weight: see ``verb_weight``.
+        quoted_context_threshold: a context found by similarity at least this high, and
+            ``quoted_context_margin`` above every cue-evoked context's own similarity, comes first
+            among the active contexts (the instruction all but quotes one of its phrases).
+        quoted_context_margin: see ``quoted_context_threshold``.
     """
 
     context_threshold: float = 0.55
@@ -132,6 +138,8 @@ class EmbeddedReasonerParams:
     lexical_cap: float = 2.0
     verb_weight: float = 1.5
     context_word_weight: float = 0.5
+    quoted_context_threshold: float = 0.65
+    quoted_context_margin: float = 0.20
 
 
 @dataclass(frozen=True)
@@ -231,6 +239,11 @@ class EmbeddedReasoner:
         self._surface_index = np.asarray(self._surface_rows)
         self._name_index = {name: index for index, name in enumerate(vocabulary.names)}
         self._lexical = LexicalIndex(self.knowledge)
+        self._cues = CueIndex(self.knowledge.contexts)
+        # People are found when named ("the man in white"), never chosen to serve a purpose.
+        self._people = np.asarray(
+            [vocabulary.sections.get(name) == "people" for name in vocabulary.names], dtype=bool
+        )
 
     # --- Reasoner protocol ---------------------------------------------------------------------
 
@@ -407,9 +420,11 @@ class EmbeddedReasoner:
         singles = [item for item in parsed.items if item.indefinite and item.single and not item.wear]
         consumed: set[int] = set()
         evoked: list[ContextMatch] = []
+        grounded_as: dict[int, str] = {}  # id(item) -> the name of the target it became
         for item in parsed.items:
             if item.indefinite or self._is_event(item):
                 continue
+            before = len(grounding.targets)
             category = self._category_context(item.head)
             if category is not None and id(item) in item_vectors and _has_relative_clause(item):
                 # "the tool we use to move the pallets": the item says itself what it is for.
@@ -437,11 +452,15 @@ class EmbeddedReasoner:
             self._ground_item(
                 item, heads.get(item.head), item_vectors.get(id(item)), active, evoked, parsed, grounding
             )
+            if len(grounding.targets) > before:
+                grounded_as[id(item)] = grounding.targets[-1].name
         gist = _mean_row(clause_vectors)[0]
         for request in singles:
             if id(request) not in consumed and id(request) in item_vectors:
                 governing = self._governing_contexts(active, request, parsed)
-                situation = self._situation_referent(request, governing, parsed)
+                # "find the bubbly and something to pour it into": "it" is the item asked for before.
+                situation = _object_referent(request, parsed, grounded_as)
+                situation = situation or self._situation_referent(request, governing, parsed)
                 own = item_vectors[id(request)]
                 if situation is not None:
                     # "... set some cardboard alight. Find something to put it out": "it" is the fire.
@@ -483,7 +502,21 @@ class EmbeddedReasoner:
                 query = _mean_row(np.vstack([gist, purpose_vectors[0]]))[0] if len(purpose_vectors) else gist
                 name_scores = np.maximum(name_scores - self.params.name_discount, self._use_scores(query))
                 self._ground_unknown_concept(parsed, name_scores, single, grounding)
+        if not grounding.targets:
+            # Nothing asked for and nothing retrieved ("the wifi router needs a reboot"): the object
+            # the instruction is about is where the robot should go, better than no plan at all.
+            about = next((name for name in parsed.incidental if not self._is_person(name)), None)
+            if about is not None:
+                grounding.add(
+                    self._plain_target(about, (), 1, need="inferred"),
+                    parsed.room_hint,
+                    f"nothing requested or retrieved; the object mentioned: {about}",
+                )
         return grounding
+
+    def _is_person(self, name: str) -> bool:
+        index = self._name_index.get(name)
+        return index is not None and bool(self._people[index])
 
     def _use_scores(
         self, query: Vectors, bonus: npt.NDArray[np.float64] | None = None
@@ -620,11 +653,13 @@ class EmbeddedReasoner:
         similarity = cosine(clause_vectors, self._phrase_bank).max(axis=0)
         best = np.full(len(self.knowledge.contexts), -1.0)
         np.maximum.at(best, self._context_index, similarity)
-        words = list(parsed.tokens)
-        matches = []
-        for index, context in enumerate(self.knowledge.contexts):
-            cue = next((cue for cue in context.cues if _cue_present(cue, words, parsed)), None)
-            matches.append(ContextMatch(context, float(best[index]), cue))
+        # A cue word that names the room searched is no situation ("it's in the *study*").
+        rooms = self.parser.room_spans(parsed.tokens, parsed.mentions)
+        cues = self._cues.first_cues(list(parsed.tokens), parsed.mentions, [(a, b) for a, b, _ in rooms])
+        matches = [
+            ContextMatch(context, float(best[index]), cues.get(index))
+            for index, context in enumerate(self.knowledge.contexts)
+        ]
         return sorted(matches, key=lambda match: (match.cue is None, -match.score))
 
     def _active_contexts(
@@ -634,9 +669,25 @@ class EmbeddedReasoner:
         params = self.params
         active = [match for match in matches if match.cue]
         by_similarity = [match for match in matches if not match.cue]
+        if any(item.wear for item in parsed.items):
+            # "make Rob look presentable": only contexts with something to wear compete, so a
+            # dinner table laid for the boss is no runner-up to the formal event.
+            by_similarity = [
+                match for match in by_similarity if any(obj.wear for obj in match.context.objects)
+            ]
         best_name = float(np.max(self._without_incidental(name_scores, parsed)))
         for rank, match in enumerate(by_similarity):
-            runner_up = by_similarity[rank + 1].score if rank + 1 < len(by_similarity) else -1.0
+            # The runner-up is the best other reading: a context calling for some of the same objects
+            # ("cooking" beside "boiling pasta") is the same reading, not a rival.
+            own = {obj.name for obj in match.context.defaults}
+            runner_up = next(
+                (
+                    other.score
+                    for other in by_similarity[rank + 1 :]
+                    if not own & {obj.name for obj in other.context.defaults}
+                ),
+                -1.0,
+            )
             strong = match.score >= params.context_threshold
             clear = rank == 0 and match.score >= params.weak_context_threshold
             clear = clear and match.score - runner_up >= params.context_margin
@@ -652,7 +703,7 @@ class EmbeddedReasoner:
                 or object_score >= best_name - params.agreement_margin
             ):
                 active.append(match)
-        return active
+        return _quoted_first(active, params)
 
     def _is_event(self, item: ItemRequest) -> bool:
         """An unknown head that names a situation, not an object ("a formal gala", "smoke coming")."""
@@ -669,7 +720,9 @@ class EmbeddedReasoner:
             if word not in self.knowledge.vocabulary
         ):
             return True
-        return any(_cue_in_words(cue, words) for context in self.knowledge.contexts for cue in context.cues)
+        if words[-1] in _ACTION_NOUNS or words == ["rid", "of"]:
+            return True  # "the router needs a reboot", "get rid of": something to do, not an object
+        return bool(self._cues.first_cues(words, ()))
 
     def _ground_item(
         self,
@@ -880,8 +933,12 @@ class EmbeddedReasoner:
                 f"{primary.context.name} -> {best.name} (fits the purpose best)",
             )
             return
+        # A context found by similarity comes first only when the instruction all but quotes it
+        # (``_quoted_first``); the cue contexts it outranks were side mentions and add nothing.
         chosen = [primary] + [
-            match for match in active[1:] if match.cue and match.score >= self.params.context_threshold
+            match
+            for match in active[1:]
+            if primary.cue and match.cue and match.score >= self.params.context_threshold
         ]
         covered: set[str] = set()
         difficulty = _difficulty(parsed)
@@ -916,8 +973,10 @@ class EmbeddedReasoner:
     def _without_incidental(
         self, name_scores: npt.NDArray[np.float64], parsed: ParsedInstruction
     ) -> npt.NDArray[np.float64]:
-        """Scores with the merely mentioned objects, and kinds of them, taken out."""
+        """Scores with the merely mentioned objects, and kinds of them, taken out, and people (a
+        retrieved object serves a purpose: "the *boy's* bike chain keeps slipping" wants no boy)."""
         scores = name_scores.copy()
+        scores[self._people] = -1.0
         heads = {name.split()[-1] for name in parsed.incidental}
         for index, name in enumerate(self.knowledge.vocabulary.names):
             if name in parsed.incidental or name.split()[-1] in heads:
@@ -982,10 +1041,16 @@ class EmbeddedReasoner:
         return self.knowledge.vocabulary.names[self._surface_rows[best]]
 
     def _refine(self, name: str, active: list[ContextMatch]) -> tuple[ContextObject, Context] | None:
+        """The object of the first of ``active`` that is ``name`` itself or refines it: a context that
+        lists the requested object keeps it ("a bar of soap" at a shower is soap, not the shampoo
+        that is also a kind of soap)."""
         key = key_of(tokenize(name))
         for match in active:
+            same = next((obj for obj in match.context.objects if obj.name == name), None)
+            if same is not None:
+                return same, match.context
             for obj in match.context.objects:
-                if obj.name == name or any(key_of(generic.split()) == key for generic in obj.is_a):
+                if any(key_of(generic.split()) == key for generic in obj.is_a):
                     return obj, match.context
         return None
 
@@ -1075,6 +1140,15 @@ _RELATIVE = frozenset({"that", "which", "who", "he", "she", "i", "we", "they", "
 
 
 _SITUATION_PRONOUNS = frozenset({"it", "them"})
+# Nouns that name something to do ("needs *a reboot*", "give him *a trim*"), never an object to find.
+_ACTION_NOUNS = frozenset(
+    {
+        "reboot", "restart", "reset", "wash", "clean", "trim", "repair", "repairs", "fix", "service",
+        "refill", "polish", "tidy", "tune-up", "update", "check", "check-up", "checkup", "rinse", "scrub",
+        "makeover", "haircut", "shave", "bath", "shower", "nap", "rest", "break", "hand", "go", "try",
+        "look", "wipe", "dusting", "clean-up", "cleanup", "spin", "walk",
+    }
+)  # fmt: skip
 # Words before a noun that make it a place: "near the shipping containers", "in the shed".
 _PLACE_WORDS = frozenset(
     {"in", "on", "at", "near", "by", "beside", "behind", "under", "inside", "outside", "into", "onto", "from",
@@ -1104,6 +1178,35 @@ def _is_place(words: list[str], start: int) -> bool:
     while position >= 0 and words[position] in DETERMINERS:
         position -= 1
     return position >= 0 and words[position] in _PLACE_WORDS
+
+
+def _quoted_first(active: list[ContextMatch], params: EmbeddedReasonerParams) -> list[ContextMatch]:
+    """``active`` with the contexts the instruction all but quotes first: one found by similarity at
+    ``quoted_context_threshold`` or more, and ``quoted_context_margin`` more similar than every
+    context a cue word evoked, is what the instruction is about ("the *puppy* needs to go outside
+    for a walk" is a dog walk, not play; "my legs feel stiff after the *marathon*" is recovery)."""
+    cue_scores = [match.score for match in active if match.cue]
+    if not cue_scores:
+        return active
+    bar = max(params.quoted_context_threshold, max(cue_scores) + params.quoted_context_margin)
+    quoted = [match for match in active if not match.cue and match.score >= bar]
+    return [*quoted, *(match for match in active if match not in quoted)]
+
+
+def _object_referent(
+    request: ItemRequest, parsed: ParsedInstruction, grounded_as: dict[int, str]
+) -> str | None:
+    """What a pronoun of the indefinite ``request`` ("something to pour *it* into") refers to when an
+    object was asked for before it ("find the bubbly and ..."): the name of the target the latest
+    earlier requested item became; None without a pronoun or such an item."""
+    if not set(request.description.split()) & _SITUATION_PRONOUNS:
+        return None
+    referent = None
+    for item in parsed.items:
+        if item is request:
+            return referent
+        referent = grounded_as.get(id(item), referent)
+    return None
 
 
 def _replace_pronouns(text: str, referent: str) -> str:
@@ -1174,13 +1277,50 @@ def _mean_row(vectors: Vectors) -> Vectors:
     return np.asarray(mean / max(float(np.linalg.norm(mean)), 1e-12), dtype=np.float32)
 
 
-def _cue_in_words(cue: str, words: list[str]) -> bool:
-    cue_words = cue.split()
-    cue_key = key_of(cue_words)
-    return any(
-        key_of(words[start : start + len(cue_words)]) == cue_key
-        for start in range(len(words) - len(cue_words) + 1)
-    )
+class CueIndex:
+    """Every context's cue words, indexed by their first word, so that finding the cues of one
+    instruction costs a look-up per word instead of a scan of every cue (hundreds of contexts).
+
+    A cue matches whole words with the last one singularised (``key_of``), the way
+    ``_cue_present`` matches one cue.
+    """
+
+    def __init__(self, contexts: Sequence[Context]) -> None:
+        # first word (exact; singularised for a one-word cue) -> (context index, cue rank, words, key)
+        self._by_first: dict[str, list[tuple[int, int, tuple[str, ...], tuple[str, ...]]]] = {}
+        for index, context in enumerate(contexts):
+            for rank, cue in enumerate(context.cues):
+                words = tuple(cue.split())
+                if not words:
+                    continue
+                first = singular(words[0]) if len(words) == 1 else words[0]
+                self._by_first.setdefault(first, []).append((index, rank, words, key_of(words)))
+
+    def first_cues(
+        self, words: list[str], mentions: Sequence[Mention], places: Sequence[tuple[int, int]] = ()
+    ) -> dict[int, str]:
+        """Context index -> its first cue (in the knowledge file's order) that occurs in ``words`` as
+        whole words, not strictly inside a longer object name of ``mentions`` and not inside a room
+        named as a place (``places``: token spans ``(start, end)``)."""
+        found: dict[int, tuple[int, str]] = {}
+        for start, word in enumerate(words):
+            candidates = self._by_first.get(word, [])
+            one_word = singular(word)
+            if one_word != word:
+                candidates = candidates + self._by_first.get(one_word, [])
+            for index, rank, cue_words, cue_key in candidates:
+                length = len(cue_words)
+                if key_of(words[start : start + length]) != cue_key:
+                    continue
+                if any(
+                    m.start <= start < start + length <= m.end and m.end - m.start > length for m in mentions
+                ):
+                    continue  # "fire" in "fire hydrant"
+                if any(begin <= start and start + length <= end for begin, end in places):
+                    continue  # "study" in "it's in the study"
+                if index not in found or rank < found[index][0]:
+                    found[index] = (rank, " ".join(cue_words))
+        return {index: cue for index, (_, cue) in found.items()}
 
 
 def _cue_present(cue: str, words: list[str], parsed: ParsedInstruction) -> bool:

@@ -17,6 +17,7 @@ something was delivered to the user ("a parcel arrived for me") asks for it.
 from __future__ import annotations
 
 import re
+from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
 from executive.reasoners.knowledge import Mention, Vocabulary
@@ -399,7 +400,7 @@ class InstructionParser:
             mentions = _without_verb_homonyms(tokens, self.vocabulary.mentions(tokens))
             clause_room = self._room_hint(tokens, mentions)
             room_hint = room_hint or clause_room
-            found = self._clause_items(tokens, raw, mentions)
+            found = self._clause_items(tokens, raw, mentions) or _appearance_request(tokens)
             if not found and number in elaborations and _is_state_request(previous):
                 # "Get Maria ready: an umbrella, a jacket and boots": the list says what "ready" means.
                 found = self._list_items(tokens, raw, mentions)
@@ -503,18 +504,27 @@ class InstructionParser:
         return None
 
     def _room_hint(self, tokens: list[str], mentions: list[Mention]) -> str | None:
+        spans = self.room_spans(tokens, mentions)
+        return spans[0][2] if spans else None
+
+    def room_spans(self, tokens: Sequence[str], mentions: Sequence[Mention]) -> list[tuple[int, int, str]]:
+        """Every room named as a place in ``tokens``: ``(start, end, room type)``, token indices.
+
+        A room must read as a place ("the garage", "in my bedroom"), not a verb ("study"), and not be
+        part of an object name ("garden hose", "laundry basket").
+        """
+        spans = []
         for index in range(len(tokens)):
-            # A room must read as a place ("the garage", "in my bedroom"), not a verb ("study").
             if index == 0 or tokens[index - 1] not in DETERMINERS | {"in", "into", "at", "from"}:
                 continue
-            found = self._room_at(tokens, index)
+            found = self._room_at(list(tokens), index)
             if found is None:
                 continue
             name, length = found
             if any(m.start <= index and index + length <= m.end for m in mentions):
-                continue  # "garden hose", "laundry basket" name objects, not places
-            return name
-        return None
+                continue
+            spans.append((index, index + length, name))
+        return spans
 
     def _place_start(self, tokens: list[str], start: int, stop: int) -> int:
         """Where a room phrase ("in the guest room", "from the garage") begins in ``[start, stop)``,
@@ -588,7 +598,8 @@ class InstructionParser:
 
         In a question, every noun phrase naming a vocabulary object that is no person and no place
         ("Is *the stapler* in the kitchen?"); in a statement, a phrase whose object is lost ("*my keys*
-        are missing") or used up ("we're out of *toilet paper*", "no more *milk*").
+        are missing"), used up ("we're out of *toilet paper*", "no more *milk*") or about to be used
+        ("I want to practise *the violin*", "let's play *football*").
         """
         tokens = clause.tokens
         found: list[tuple[ItemRequest, tuple[int, int]]] = []
@@ -604,6 +615,7 @@ class InstructionParser:
                 or _lost_after(tokens, span[1])
                 or _depleted_before(tokens, start)
                 or _delivered_after(tokens, span[1])
+                or previous in _USE_VERBS
             ):
                 found.append((item, (span[0] + clause.offset, span[1] + clause.offset)))
         return found
@@ -622,7 +634,7 @@ class InstructionParser:
             )
             or (
                 index > 0
-                and tokens[index - 1] in {"of", "more"}
+                and (tokens[index - 1] in {"of", "more"} or tokens[index - 1] in _USE_VERBS)
                 and any(m.start == index for m in clause.mentions)
             )
         ]
@@ -778,8 +790,10 @@ class InstructionParser:
             return destination
         state = next((i for i in range(index, end) if tokens[i] in _STATES), None)
         if (tokens[index] in INDEFINITE and not in_name) or state is not None:
-            # The purpose ends where a room is named: "something to clean the air *in the guest room*".
+            # The purpose ends where a room is named: "something to clean the air *in the guest room*",
+            # and where a clause with its own subject begins: "something to read *while he waits*".
             stop = self._place_start(tokens, index, len(tokens) if run_on else end)
+            stop = _subordinate_start(tokens, index, stop)
             rest = (
                 tokens[index + 1 : stop]
                 if state is None
@@ -819,6 +833,8 @@ class InstructionParser:
         room = self._room_at(tokens, index)
         if room is not None and room[1] == len(words):
             return None  # "go to the kitchen": a place, not an object
+        if " ".join(words) in PLACES and not any(index <= m.start < head_end for m in mentions):
+            return None  # "go to the park": a place outside the house, not an object either
         inside = [m for m in mentions if index <= m.start and m.end <= head_end]
         if inside and not _trails_unknown_noun(tokens[inside[-1].end : head_end]):
             head_mention = inside[-1]  # English noun phrases end with their head
@@ -832,12 +848,23 @@ class InstructionParser:
             while lead < head_end - 1 and tokens[lead] in COLOURS:
                 lead += 1
             name, head, modifiers = None, " ".join(tokens[lead:head_end]), tokens[index:lead]
-        # Nouns before the head are containers or measures ("a bottle of shampoo"), not attributes.
+        if (
+            name == "eyeglasses"
+            and words[-1] == "glasses"
+            and count > 1
+            and not {"pair", "pairs"} & set(tokens[start:index])
+        ):
+            name, head = "glass", "glasses"  # "four glasses for the table": drinking glasses, not spectacles
+        # Nouns before the head and an "of" are containers or measures ("a bottle of shampoo"), not
+        # attributes; a noun right before the head modifies it ("the striped *wool* scarf").
         nouns = {i for m in mentions for i in range(m.start, m.end)}
+        head_start = index + len(modifiers)
         attributes = [
             word
             for position, word in enumerate(modifiers, start=index)
-            if word not in VAGUE and word not in DETERMINERS and (position not in nouns or word in COLOURS)
+            if word not in VAGUE
+            and word not in DETERMINERS
+            and (position not in nouns or word in COLOURS or "of" not in tokens[position:head_start])
         ]
         attributes += _tail_attributes(tokens[head_end:end], mentions, head_end)
         return (
@@ -903,6 +930,9 @@ def _lost_after(tokens: list[str], end: int) -> bool:
     return position > end and position < len(tokens) and tokens[position] in _LOST_STATES
 
 
+# Verbs whose object is the thing used: "I want to practise the violin" asks for the violin (unlike
+# "sharpen my pencil", where what is acted on is not what is needed).
+_USE_VERBS = frozenset({"play", "practise", "practice", "ride", "wear", "use"})
 _ARRIVAL_STATES = frozenset({"arrived", "came", "delivered", "waiting", "dropped"})
 _RECIPIENTS = frozenset({"me", "us", "you", "him", "her", "them"})
 
@@ -977,12 +1007,14 @@ def _clauses(instruction: str) -> tuple[list[str], set[int], set[int]]:
 
 
 def _is_state_request(found: list[tuple[ItemRequest, tuple[int, int]]]) -> bool:
-    """True when a clause's only request is a state ("get Maria ready", "get him dressed")."""
-    return (
-        len(found) == 1
-        and found[0][0].indefinite
-        and any(word in _STATES for word in found[0][0].text.split())
-    )
+    """True when a clause's only request is a state ("get Maria ready", "get him dressed") or an
+    occasion ("pack for the fishing trip"), which a list after a colon spells out."""
+    if len(found) != 1:
+        return False
+    item = found[0][0]
+    words = item.text.split()
+    occasion = bool(words) and words[0] == "for" and not item.indefinite
+    return occasion or (item.indefinite and any(word in _STATES for word in words))
 
 
 # A preposition that ends a purpose ("something to cook *on*") closes its verb phrase.
@@ -1060,6 +1092,65 @@ def _tail_attributes(tail: list[str], mentions: list[Mention], offset: int) -> l
         if word in COLOURS or any(m.start == offset + position for m in mentions):
             found.append(word)
     return found
+
+
+# "make Rob look presentable": how someone should look asks for clothes, like "get him dressed".
+_APPEARANCE = frozenset(
+    {
+        "presentable",
+        "smart",
+        "respectable",
+        "professional",
+        "elegant",
+        "sharp",
+        "decent",
+        "dapper",
+        "the part",
+    }
+)
+
+
+def _appearance_request(tokens: list[str]) -> list[tuple[ItemRequest, tuple[int, int]]]:
+    """An indefinite request for something to wear when a clause says how someone should look
+    ("make Rob *look presentable*", "I want to look smart"); empty when it does not."""
+    for index, token in enumerate(tokens[:-1]):
+        if token not in {"look", "looks", "looking"}:
+            continue
+        following = tokens[index + 1 : index + 3]
+        if following[0] in _APPEARANCE or " ".join(following) in _APPEARANCE:
+            text = " ".join(tokens[index : index + 3])
+            item = ItemRequest(text, None, "", indefinite=True, wear=True, description=f"clothes to {text}")
+            return [(item, (index, index + 1))]
+    return []
+
+
+# Places outside the house that a request may name ("go to the park"); none is an object to find.
+PLACES = frozenset(
+    {
+        "park", "playground", "beach", "shop", "shops", "store", "supermarket", "market", "town", "city",
+        "village", "school", "church", "hospital", "station", "train station", "airport", "library",
+        "forest", "woods", "lake", "river", "sea", "seaside", "mountains", "hills", "countryside",
+        "zoo", "museum", "cinema", "restaurant", "cafe", "pub", "bank", "post office", "pharmacy",
+        "campsite", "stadium", "pool", "swimming pool", "office building", "mall", "shopping centre",
+    }
+)  # fmt: skip
+
+# Conjunctions that open a clause of their own: "something to read *while he waits*".
+_SUBORDINATORS = frozenset(
+    {"while", "when", "whilst", "until", "till", "because", "since", "before", "after"}
+)
+_CLAUSE_SUBJECTS = (
+    _SUBJECT_PRONOUNS | _SOMEONE | frozenset({"you", "it", "the", "my", "his", "her", "our", "their"})
+)
+
+
+def _subordinate_start(tokens: list[str], start: int, stop: int) -> int:
+    """Where a subordinate clause with its own subject ("while he waits", "when the guests arrive")
+    begins in ``(start, stop)``, else ``stop``; "while cooking" (no subject) stays in the purpose."""
+    for index in range(start + 1, stop - 1):
+        if tokens[index] in _SUBORDINATORS and tokens[index + 1] in _CLAUSE_SUBJECTS:
+            return index
+    return stop
 
 
 def purpose_phrase(words: list[str]) -> str:

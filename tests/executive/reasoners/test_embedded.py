@@ -5,10 +5,21 @@ from __future__ import annotations
 import statistics
 import time
 
+import numpy as np
 import pytest
 
 from executive.plan import ExploreTask, GoToTask, MemoryObject, MemorySummary, Plan, SubtaskEvent, Target
-from executive.reasoners.embedded import EmbeddedReasoner
+from executive.reasoner_eval import SETS, load_cases
+from executive.reasoners.embedded import (
+    ContextMatch,
+    CueIndex,
+    EmbeddedReasoner,
+    EmbeddedReasonerParams,
+    _cue_present,
+    _object_referent,
+    _quoted_first,
+)
+from executive.reasoners.knowledge import Context, ContextObject, default_knowledge
 from executive.reasoners.protocol import Candidate, Reasoner, ReasonerError
 from skills.embeddings import shared_embedder
 
@@ -497,3 +508,155 @@ def test_verify_reads_the_new_names_and_aliases(reasoner: EmbeddedReasoner) -> N
     firewood = Target(name="firewood", prompts=["firewood", "firewood bundle"])
     assert reasoner.verify(firewood, _one("brown firewood bundle (logs, tied)", "firewood")).node_id
     assert reasoner.verify(firewood, _one("silver camp stove (gas burner)", "firewood")).node_id is None
+
+
+# --- round 4 (issue 6): a broader knowledge base and the mechanisms it needed --------------------
+
+
+def _context(name: str, cues: tuple[str, ...] = (), objects: tuple[str, ...] = ("box",)) -> Context:
+    return Context(name, cues, (f"{name} phrase",), tuple(ContextObject(obj) for obj in objects))
+
+
+def test_the_cue_index_finds_the_first_cue_of_each_context_in_file_order(reasoner: EmbeddedReasoner) -> None:
+    index = CueIndex(
+        [_context("a", ("walk the dog", "dogs")), _context("b", ("fire",)), _context("c", ("x y",))]
+    )
+    parsed = reasoner.parser.parse("Walk the dog past the fire hydrant, then feed the dogs.")
+    # "dogs" and "walk the dog" both occur: the first listed wins; "fire" is inside "fire hydrant".
+    assert index.first_cues(list(parsed.tokens), parsed.mentions) == {0: "walk the dog"}
+    # The last cue word is matched in its singular, the others exactly.
+    assert index.first_cues(["feed", "the", "dog"], ()) == {0: "dogs"}
+    only_walk = CueIndex([_context("a", ("walk the dog",))])
+    assert only_walk.first_cues(["walk", "the", "dogs"], ()) == {0: "walk the dog"}
+    assert only_walk.first_cues(["walks", "the", "dog"], ()) == {}
+    # A cue inside a room named as a place is no situation.
+    assert index.first_cues(["a", "fire", "in", "the", "x", "y"], (), [(4, 6)]) == {1: "fire"}
+
+
+def test_the_cue_index_agrees_with_matching_every_cue_one_by_one(reasoner: EmbeddedReasoner) -> None:
+    """The index is a speed-up (hundreds of contexts): on every seen and development instruction it
+    finds exactly the cues that ``_cue_present`` finds one cue at a time."""
+    contexts = reasoner.knowledge.contexts
+    index = CueIndex(contexts)
+    for name in ("seen", "unseen", "dev2", "dev3"):
+        for case in load_cases(SETS[name]):
+            parsed = reasoner.parser.parse(case.instruction)
+            words = list(parsed.tokens)
+            slow = {
+                number: cue
+                for number, context in enumerate(contexts)
+                if (cue := next((c for c in context.cues if _cue_present(c, words, parsed)), None))
+                is not None
+            }
+            assert index.first_cues(words, parsed.mentions) == slow, case.instruction
+
+
+def test_a_context_the_instruction_all_but_quotes_outranks_a_cue_context() -> None:
+    params = EmbeddedReasonerParams()
+    play = ContextMatch(_context("play"), 0.62, "puppy")
+    walk = ContextMatch(_context("walk"), 0.89, None)
+    near = ContextMatch(_context("near"), 0.70, None)
+    assert _quoted_first([play, walk], params) == [walk, play]
+    # Not far enough above the cue context's own similarity (0.62 + 0.20): the cue keeps the lead.
+    assert _quoted_first([play, near], params) == [play, near]
+    assert _quoted_first([walk], params) == [walk]
+
+
+def test_a_quoted_context_decides_alone(reasoner: EmbeddedReasoner) -> None:
+    # "puppy" evokes play with the dog, but the sentence is a dog walk: only the leash.
+    assert _names(reasoner.decompose("The puppy needs to go outside for a walk.", EMPTY)) == {"dog leash"}
+
+
+def test_a_pronoun_after_a_requested_object_refers_to_it(reasoner: EmbeddedReasoner) -> None:
+    text = "Fetch the bubbly and something to pour it into."
+    parsed = reasoner.parser.parse(text)
+    first, request = parsed.items
+    assert _object_referent(request, parsed, {id(first): "champagne"}) == "champagne"
+    assert _object_referent(request, parsed, {}) is None  # nothing requested before it became a target
+    assert _names(reasoner.decompose(text, EMPTY)) == {"champagne", "champagne flute"}
+
+
+def test_a_context_that_lists_the_requested_object_keeps_it(reasoner: EmbeddedReasoner) -> None:
+    # The shower context lists shampoo (a kind of soap) before soap itself.
+    shower = reasoner.knowledge.context("shower")
+    assert [obj.name for obj in shower.objects].index("shampoo") < [obj.name for obj in shower.objects].index(
+        "soap"
+    )
+    assert _names(reasoner.decompose("Get a bar of soap for the shower.", EMPTY)) == {"soap"}
+
+
+def test_something_to_do_is_no_object(reasoner: EmbeddedReasoner) -> None:
+    for text in ("The old armchair needs a clean.", "The wifi router needs a reboot."):
+        names = _names(reasoner.decompose(text, EMPTY))
+        assert names and not names & {"clean", "reboot", "a clean", "a reboot"}
+    # With nothing else to go on, the object the instruction is about is where to go.
+    assert _names(reasoner.decompose("The wifi router needs a reboot.", EMPTY)) == {"router"}
+
+
+def test_people_are_never_retrieved_for_a_purpose(reasoner: EmbeddedReasoner) -> None:
+    parsed = reasoner.parser.parse("The boy's bike chain keeps slipping.")
+    scores = reasoner._without_incidental(np.zeros(len(reasoner.knowledge.vocabulary)), parsed)
+    names = reasoner.knowledge.vocabulary.names
+    assert scores[names.index("boy")] == -1.0 and scores[names.index("security guard")] == -1.0
+    assert scores[names.index("wrench")] == 0.0
+
+
+def test_a_room_named_as_the_place_evokes_no_context(reasoner: EmbeddedReasoner) -> None:
+    cued = {
+        match.context.name for match in reasoner.ground("The router is in the study.").contexts if match.cue
+    }
+    assert "homework" not in cued
+    assert "homework" in {
+        m.context.name for m in reasoner.ground("I have to study for my exam.").contexts if m.cue
+    }
+
+
+@pytest.mark.parametrize(
+    ("instruction", "expected"),
+    [
+        ("I'm going to my grandfather's funeral; find me something to wear.", {"suit"}),
+        ("Take the new neighbours something nice.", {"gift"}),
+        ("Our cat has to see the vet on Monday.", {"pet carrier"}),
+        ("I'm going fishing at the lake on Saturday.", {"fishing rod", "tackle box"}),
+    ],
+)
+def test_social_occasions_and_errands_of_the_broader_knowledge(
+    reasoner: EmbeddedReasoner, instruction: str, expected: set[str]
+) -> None:
+    assert _names(reasoner.decompose(instruction, EMPTY)) == expected
+
+
+def test_the_knowledge_base_is_broad_and_its_cues_fast(reasoner: EmbeddedReasoner) -> None:
+    assert len(default_knowledge().contexts) >= 150
+    parsed = reasoner.parser.parse(
+        "Today's weather report indicates rain. Help Rob find an umbrella and shoes."
+    )
+    index = CueIndex(reasoner.knowledge.contexts)
+    start = time.perf_counter()
+    for _ in range(20):
+        index.first_cues(list(parsed.tokens), parsed.mentions)
+    assert (time.perf_counter() - start) / 20 < 0.005  # seconds per instruction, all contexts
+
+
+def test_a_context_calling_for_the_same_objects_is_no_rival_reading(reasoner: EmbeddedReasoner) -> None:
+    """With hundreds of contexts, a near-duplicate (same objects) must not rob the best one of its
+    lead: the "clear best" margin is taken over contexts that call for other objects."""
+    best = ContextMatch(_context("boil", objects=("saucepan",)), 0.50, None)
+    same = ContextMatch(_context("cook", objects=("saucepan", "colander")), 0.47, None)
+    other = ContextMatch(_context("rain", objects=("umbrella",)), 0.30, None)
+    rival = ContextMatch(_context("rain", objects=("umbrella",)), 0.47, None)
+    names = reasoner.knowledge.vocabulary.names
+    scores = np.zeros(len(names))
+    scores[names.index("saucepan")] = 0.5
+    parsed = reasoner.parser.parse("Find it.")
+    assert [m.context.name for m in reasoner._active_contexts([best, same, other], scores, parsed)] == [
+        "boil"
+    ]
+    assert reasoner._active_contexts([best, rival, other], scores, parsed) == []
+
+
+def test_how_someone_should_look_asks_for_clothes(reasoner: EmbeddedReasoner) -> None:
+    (item,) = reasoner.parser.parse("Make Rob look presentable.").items
+    assert item.indefinite and item.wear
+    plan = reasoner.decompose("The boss is coming over for a fancy dinner, make Rob look presentable.", EMPTY)
+    assert "suit" in _names(plan) and "plate" not in _names(plan)

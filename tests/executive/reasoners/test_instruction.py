@@ -157,7 +157,9 @@ def test_a_list_after_a_colon_says_what_ready_means(parser: InstructionParser) -
 @pytest.mark.parametrize(
     ("instruction", "expected"),
     [
-        ("My neighbour dropped off a blue wool scarf this morning. Could you find it?", [("scarf", ("blue",), 1)]),
+        # "wool" (a vocabulary alias of yarn) right before the head describes it (round 4).
+        ("My neighbour dropped off a blue wool scarf this morning. Could you find it?",
+         [("scarf", ("blue", "wool"), 1)]),
         ("Two folding chairs were left in the garden shed. Please find them.", [("folding chair", (), 2)]),
         # People are agents, not the antecedent; the object after them is.
         ("The kids hid a squeaky rubber duck somewhere upstairs. Can you find it for me?",
@@ -384,3 +386,74 @@ def test_a_delivery_for_the_user_is_asked_for(parser: InstructionParser, instruc
 
 def test_an_arrival_that_is_no_delivery_asks_for_nothing(parser: InstructionParser) -> None:
     assert parser.parse("The bus arrived late this morning.").items == ()
+
+
+# --- round 4 (issue 6): parser mechanisms found on everyday instructions ----------------------------
+
+
+def test_a_list_after_a_colon_says_what_an_occasion_needs(parser: InstructionParser) -> None:
+    parsed = parser.parse("Pack for the fishing trip: the rod, the tackle box and some bait.")
+    assert [item.head for item in parsed.items] == ["rod", "tackle box", "bait"]
+    # Without a list the occasion stays what it was: the only request.
+    alone = parser.parse("Pack for the fishing trip.")
+    assert [item.text for item in alone.items] == ["for the fishing trip"]
+
+
+def test_a_noun_right_before_the_head_describes_it_but_a_container_does_not(
+    parser: InstructionParser,
+) -> None:
+    # "wool" is a vocabulary alias (of yarn); before "scarf" it is what the scarf is made of.
+    assert _items(parser.parse("Find the striped wool scarf hanging in the hallway.")) == [
+        ("scarf", ("striped", "wool"), 1)
+    ]
+    assert _items(parser.parse("Bring a bottle of shampoo.")) == [("shampoo", (), 1)]
+
+
+def test_a_clause_with_its_own_subject_ends_a_purpose(parser: InstructionParser) -> None:
+    (item,) = parser.parse("A client is waiting; find him something to read while he waits.").items
+    assert item.indefinite and item.purpose == "to read"
+    assert item.description == "something to read"
+    # Without a subject the words still say what the object is for.
+    (cooking,) = parser.parse("Find something to stir the soup while cooking.").items
+    assert cooking.purpose == "to stir the soup while cooking"
+
+
+def test_a_place_outside_the_house_is_not_an_object(parser: InstructionParser) -> None:
+    parsed = parser.parse("Go to the park and find the dog.")
+    assert [item.name for item in parsed.items] == ["dog"]
+
+
+@pytest.mark.parametrize(
+    ("instruction", "name", "count"),
+    [
+        ("Grab four glasses for the table.", "glass", 4),
+        ("Find my glasses.", "eyeglasses", 1),
+        ("Bring two pairs of glasses.", "eyeglasses", 2),
+    ],
+)
+def test_several_glasses_are_drinking_glasses_unless_counted_in_pairs(
+    parser: InstructionParser, instruction: str, name: str, count: int
+) -> None:
+    assert _items(parser.parse(instruction)) == [(name, (), count)]
+
+
+@pytest.mark.parametrize(
+    ("instruction", "name"),
+    [
+        ("I want to practise the violin before my lesson.", "violin"),
+        ("Let's play football later.", "football"),
+    ],
+)
+def test_the_object_of_a_use_verb_is_asked_for(
+    parser: InstructionParser, instruction: str, name: str
+) -> None:
+    assert [item.name for item in parser.parse(instruction).items] == [name]
+    # What is acted on is not what is needed.
+    assert parser.parse("I want to sharpen my pencil.").items == ()
+
+
+def test_room_spans_are_rooms_read_as_places(parser: InstructionParser) -> None:
+    tokens = ["the", "router", "is", "in", "the", "study", "so", "i", "can", "study"]
+    assert parser.room_spans(tokens, []) == [(5, 6, "office")]
+    parsed = parser.parse("Get the laundry basket from the garage.")
+    assert [name for _, _, name in parser.room_spans(parsed.tokens, parsed.mentions)] == ["garage"]

@@ -361,3 +361,48 @@ def test_a_work_site_refines_generic_protective_gear(kb: KnowledgeBase) -> None:
     site = {obj.name: obj for obj in kb.context("industrial site").objects}
     assert "helmet" in site["hard hat"].is_a and "gloves" in site["work gloves"].is_a
     assert ("medical", "supply") in kb.generics("first aid kit")
+
+
+# --- round 4 (issue 6): a broader knowledge base ---------------------------------------------------
+
+
+def test_the_knowledge_base_covers_many_everyday_domains(kb: KnowledgeBase) -> None:
+    assert len(kb.contexts) >= 150
+    assert len({context.name for context in kb.contexts}) == len(kb.contexts)
+    for context in kb.contexts:
+        assert context.phrases, context.name  # every context can be found by similarity too
+
+
+@pytest.mark.parametrize(
+    ("context", "objects"),
+    [
+        ("funeral", {"suit"}),
+        ("wedding", {"suit", "dress shoes"}),
+        ("welcoming new neighbours", {"gift"}),
+        ("comforting someone", {"tissues"}),
+        ("vet visit", {"pet carrier"}),
+        ("teething", {"teether"}),
+        ("changing a wheel", {"car jack", "spare tire"}),
+        ("internet trouble", {"router"}),
+        ("burn", {"first aid kit"}),
+        ("heavy boxes", {"hand truck"}),
+    ],
+)
+def test_round_four_context_defaults(kb: KnowledgeBase, context: str, objects: set[str]) -> None:
+    assert {obj.name for obj in kb.context(context).defaults} == objects
+
+
+def test_social_occasions_refine_generic_clothing(kb: KnowledgeBase) -> None:
+    suit = next(obj for obj in kb.context("funeral").objects if obj.name == "suit")
+    assert {"jacket", "outfit", "clothes"} <= set(suit.is_a)
+    assert "formal" in suit.attributes and "costume" in suit.avoid
+    # A burn's ice pack is only reached when asked for something cold.
+    ice = next(obj for obj in kb.context("burn").objects if obj.name == "ice pack")
+    assert not ice.default
+
+
+def test_cue_words_that_name_a_participant_or_a_room_are_avoided(kb: KnowledgeBase) -> None:
+    """Cues fire outright, so they must name a situation: not a participant ("puppy", "crying" of a
+    baby) and not a room alias ("study" aside, which the reasoner skips when it reads as a place)."""
+    cues = {cue for context in kb.contexts for cue in context.cues}
+    assert not cues & {"puppy", "kitten", "crying", "wake", "toast", "pasta", "stream", "laundry"}
