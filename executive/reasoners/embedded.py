@@ -240,6 +240,12 @@ class EmbeddedReasoner:
         self._name_index = {name: index for index, name in enumerate(vocabulary.names)}
         self._lexical = LexicalIndex(self.knowledge)
         self._cues = CueIndex(self.knowledge.contexts)
+        # What the knowledge base says each object is (any context): implied by naming it.
+        inherent: dict[str, set[str]] = {}
+        for context in self.knowledge.contexts:
+            for obj in context.objects:
+                inherent.setdefault(obj.name, set()).update(obj.attributes)
+        self._inherent_attributes = {name: frozenset(attrs) for name, attrs in inherent.items()}
         # People are found when named ("the man in white"), never chosen to serve a purpose.
         self._people = np.asarray(
             [vocabulary.sections.get(name) == "people" for name in vocabulary.names], dtype=bool
@@ -306,7 +312,7 @@ class EmbeddedReasoner:
                 scores[candidate.node_id] = 0.0
                 rejections.append(f"{candidate.node_id} rejected: {reading.rejection}")
                 continue
-            score = self._match_score(target, candidate)
+            score = self._match_score(target, candidate, reading.subject)
             if reading.wrong_colours:
                 score = min(score, self.params.wrong_colour_score)
                 rejections.append(
@@ -1086,7 +1092,14 @@ class EmbeddedReasoner:
             count=count,
         )
 
-    def _match_score(self, target: Target, candidate: Candidate) -> float:
+    def _match_score(self, target: Target, candidate: Candidate, subject: str | None = None) -> float:
+        """The neural half of ``verify`` (see there); ``subject`` is the object the caption names.
+
+        A caption that names the target itself implies the properties the knowledge base gives
+        that object ("a measuring tape" is flexible, "a rain jacket" waterproof): those count as
+        stated. Other attributes (the instruction's own: "the *tall white* trash bin") must be read
+        in the caption or the label.
+        """
         text = candidate.caption or candidate.label
         look_alikes = list(target.avoid)
         vectors = self.embedder.embed(
@@ -1098,12 +1111,13 @@ class EmbeddedReasoner:
         caption_match = float(caption @ description)
         label_match = float(np.max(prompts @ label))
         words = set(tokenize(f"{candidate.caption} {candidate.label}"))
-        attribute_share = (
-            sum(all(word in words for word in tokenize(attr)) for attr in target.attributes)
-            / len(target.attributes)
-            if target.attributes
-            else 1.0
-        )
+        implied: frozenset[str] = frozenset()
+        if subject is not None and subject in self._target_names(target):
+            implied = self._inherent_attributes.get(subject, frozenset())
+        stated = [
+            attr in implied or all(word in words for word in tokenize(attr)) for attr in target.attributes
+        ]
+        attribute_share = sum(stated) / len(stated) if stated else 1.0
         penalty = 0.0
         if len(avoid):
             closest_look_alike = float(np.max(avoid @ caption))

@@ -177,6 +177,21 @@ def test_verify_weighs_the_attributes_that_matter(reasoner: EmbeddedReasoner) ->
     assert verdict.node_id == "suit"
 
 
+def test_a_caption_naming_the_target_implies_its_knowledge_base_attributes(reasoner: EmbeddedReasoner) -> None:
+    # The KB's measuring tape is "flexible"; the scene's caption never says so (factory-pipe).
+    tape = reasoner.decompose("I need to measure the perimeter of a pipe.", EMPTY).target("measuring tape")
+    assert "flexible" in tape.attributes
+    caption = "yellow measuring tape (retractable, metal tape, 8 m, tool), about 0.09 m tall"
+    named = reasoner.verify(tape, [Candidate(node_id="tape", label="measuring tape", caption=caption, confidence=0.9)])
+    assert named.node_id == "tape"
+    # An instruction's own attribute is not implied by the name: it must be read in the caption.
+    bin_target = reasoner.decompose("Find the tall white trash bin.", EMPTY).targets[0]
+    assert "tall" in bin_target.attributes
+    short = Candidate(node_id="bin", label="trash bin", caption="white trash bin (plastic), about 0.4 m", confidence=0.9)
+    tall = Candidate(node_id="bin", label="trash bin", caption="tall white trash bin (plastic)", confidence=0.9)
+    assert reasoner.verify(bin_target, [short]).scores["bin"] < reasoner.verify(bin_target, [tall]).scores["bin"]
+
+
 def test_an_unknown_head_keeps_its_colour_and_is_grounded_by_meaning(reasoner: EmbeddedReasoner) -> None:
     plan = reasoner.decompose("Bring the grey ear defenders from the workshop.", EMPTY)
     assert [(target.name, target.attributes) for target in plan.targets] == [("earmuffs", ["grey"])]
