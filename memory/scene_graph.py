@@ -157,6 +157,8 @@ class ObjectNode:
         weight: sum of the observation weights (confidences) behind the centroid.
         caption_score: score of the observation the caption came from.
         rejected_for: names of the targets this node was rejected for.
+        last_seen_pose: robot pose at the latest observation (None for a known object never seen).
+        last_seen_time: capture time of the latest observation, seconds (-inf if never seen).
     """
 
     node_id: str
@@ -174,6 +176,8 @@ class ObjectNode:
     weight: float = 0.0
     caption_score: float = 0.0
     rejected_for: tuple[str, ...] = ()
+    last_seen_pose: Pose2D | None = None
+    last_seen_time: float = -math.inf
 
     @property
     def xy(self) -> tuple[float, float]:
@@ -859,6 +863,8 @@ class SceneGraph:
             prompt_scores=scores,
             weight=float(best.confidence),
             caption_score=float(captioned.confidence) if captioned is not None else 0.0,
+            last_seen_pose=pose,
+            last_seen_time=float(best.t),
         )
         if image_id_fn is not None:
             node = replace(node, best_image_id=image_id_fn(node_id, best))
@@ -882,6 +888,8 @@ class SceneGraph:
             "prompt_scores": scores,
             "label": _top_prompt(scores),
             "weight": total,
+            "last_seen_pose": pose,
+            "last_seen_time": float(best.t),
         }
         captioned = _captioned(obs)
         if captioned is not None and (not node.caption or captioned.confidence >= node.caption_score):
@@ -1003,12 +1011,17 @@ def _object_to_dict(node: ObjectNode) -> dict[str, Any]:
         "weight": node.weight,
         "caption_score": node.caption_score,
         "rejected_for": list(node.rejected_for),
+        "last_seen_pose": None
+        if node.last_seen_pose is None
+        else [node.last_seen_pose.x, node.last_seen_pose.y, node.last_seen_pose.yaw],
+        "last_seen_time": node.last_seen_time if math.isfinite(node.last_seen_time) else None,
     }
 
 
 def _object_from_dict(item: Mapping[str, Any]) -> ObjectNode:
     cx, cy, cz = (float(v) for v in item["centroid"])
     px, py, pyaw = (float(v) for v in item["best_pose"])
+    last_pose = item.get("last_seen_pose")  # absent in files written before it was kept
     return ObjectNode(
         node_id=str(item["node_id"]),
         label=str(item["label"]),
@@ -1025,6 +1038,8 @@ def _object_from_dict(item: Mapping[str, Any]) -> ObjectNode:
         weight=float(item["weight"]),
         caption_score=float(item["caption_score"]),
         rejected_for=tuple(str(t) for t in item["rejected_for"]),
+        last_seen_pose=None if last_pose is None else Pose2D(*(float(v) for v in last_pose)),
+        last_seen_time=-math.inf if item.get("last_seen_time") is None else float(item["last_seen_time"]),
     )
 
 

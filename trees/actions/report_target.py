@@ -6,6 +6,7 @@ import math
 
 from py_trees.common import Status
 
+from memory.scene_graph import ObjectNode
 from skills.approach import ApproachParams, Sighting, line_of_sight, may_look_over_support, without_support
 from skills.verification import VerificationResult
 from trees.base import MissionBehaviour
@@ -23,7 +24,10 @@ class ReportTarget(MissionBehaviour):
     where :func:`skills.approach.may_look_over_support` allows it; a goal snapped behind a wall
     does not count); otherwise FAILURE and
     nothing is reported. The approach point was chosen with a wider sight margin, so standing
-    near it passes.
+    near it passes. A camera that detected the object in the last ``fresh_sighting_s`` from
+    within ``fresh_sighting_radius_m`` of where the robot stands settles it without the map: the
+    map's 2D test only stands in for the cameras (it cannot see over a table edge it has mapped
+    from a side the object was never seen from).
 
     Args:
         ctx: the mission context.
@@ -33,6 +37,9 @@ class ReportTarget(MissionBehaviour):
             approach's footprint, no margin).
         support_margin_m: the sight margin of a line that looks over the object's support, metres
             (the approach's: a door jamb beside the support; the robot stops near the spot).
+        fresh_sighting_s: how recent a detection of the node settles the sight test, seconds of
+            mission time (0 turns this off).
+        fresh_sighting_radius_m: how near the robot must still be to where it stood then, metres.
     """
 
     def __init__(
@@ -43,12 +50,16 @@ class ReportTarget(MissionBehaviour):
         name: str | None = None,
         sight: ApproachParams | None = None,
         support_margin_m: float = 0.1,
+        fresh_sighting_s: float = 1.0,
+        fresh_sighting_radius_m: float = 0.3,
     ) -> None:
         super().__init__(name or f"ReportTarget:{target_name}", ctx, reads=(ctx.keys.verified,))
         self.target_name = target_name
         self.report_radius_m = report_radius_m
         self.sight = sight or ApproachParams(sight_margin_m=0.0)
         self.support_margin_m = support_margin_m
+        self.fresh_sighting_s = fresh_sighting_s
+        self.fresh_sighting_radius_m = fresh_sighting_radius_m
 
     def update(self) -> Status:
         """Report once."""
@@ -64,7 +75,7 @@ class ReportTarget(MissionBehaviour):
             self.feedback_message = f"{distance:.1f} m from {node.label}: too far to report"
             return Status.FAILURE
         sighting = Sighting((node.best_pose.x, node.best_pose.y), node.centroid[2])
-        if not self._in_sight(node.xy, sighting):
+        if not self._seen_from_here(node) and not self._in_sight(node.xy, sighting):
             self.feedback_message = f"{node.label} is not in line of sight on the map: not reported"
             return Status.FAILURE
         report = TargetReport(
@@ -88,6 +99,15 @@ class ReportTarget(MissionBehaviour):
         )
         self.feedback_message = f"reported {node.label} as {self.target_name}"
         return Status.SUCCESS
+
+    def _seen_from_here(self, node: ObjectNode) -> bool:
+        """Whether a camera detected ``node`` just now from about where the robot stands."""
+        seen = node.last_seen_pose
+        if seen is None or self.fresh_sighting_s <= 0.0:
+            return False
+        recent = self.ctx.clock.now() - node.last_seen_time <= self.fresh_sighting_s
+        pose = self.ctx.pose
+        return recent and math.hypot(seen.x - pose.x, seen.y - pose.y) <= self.fresh_sighting_radius_m
 
     def _in_sight(self, object_xy: tuple[float, float], sighting: Sighting) -> bool:
         grid, pose = self.ctx.grid, self.ctx.pose

@@ -1,5 +1,7 @@
 """ReportTarget: report the verified node, only from beside it."""
 
+import dataclasses
+
 import numpy as np
 import py_trees
 import pytest
@@ -20,7 +22,7 @@ from trees.semantic import SemanticMemory, TargetReport
 OBJECT_XY = (2.0, 1.0)
 
 
-def _setup(make_ctx, pose, seen_from=None):
+def _setup(make_ctx, pose, seen_from=None, fresh=False):
     ctx = make_ctx(pose=pose)
     events = []
     ctx.emit = lambda event, /, **data: events.append((event, data))
@@ -39,6 +41,8 @@ def _setup(make_ctx, pose, seen_from=None):
     )
     graph.integrate([det], seen_from or pose)
     graph.set_status("obj_1", ObjectStatus.VERIFIED)
+    if not fresh:
+        ctx.clock.sleep(5.0)  # the detection is old: only the map can tell what is in sight
     images = ImageMemory(None)
     images.offer("obj_1", np.zeros((8, 8, 3), dtype=np.uint8), (0, 0, 4, 4), pose, 0.8)
     ctx.semantic = SemanticMemory(
@@ -54,7 +58,7 @@ def _verify(ctx, node_id="obj_1"):
 
 
 def test_reports_the_verified_node_from_within_the_radius(make_ctx) -> None:
-    ctx, events = _setup(make_ctx, Pose2D(1.0, 1.0, 0.25))
+    ctx, events = _setup(make_ctx, Pose2D(1.0, 1.0, 0.25), fresh=True)
     ctx.clock.sleep(7.5)
     _verify(ctx)
     leaf = ReportTarget(ctx, "umbrella", report_radius_m=1.0)  # exactly 1.0 m away: allowed
@@ -150,6 +154,52 @@ def test_the_support_is_looked_over_only_from_the_side_the_object_was_seen_from(
     state[5:17, 15:27] = OCCUPIED
     state[6:16, 16:26] = UNKNOWN
     _verify(ctx)
+    leaf = ReportTarget(ctx, "umbrella")
+    leaf.tick_once()
+    assert leaf.status == Status.FAILURE and ctx.semantic.reports == []
+
+
+def _seen_again_from(ctx, pose):
+    """A weaker detection of the object now from ``pose`` (the best view stays where it was)."""
+    det = Detection(
+        "umbrella", 0.5, (0, 0, 4, 4), 16, (*OBJECT_XY, 0.5), 1.0, DetectionRegion(0.0, 0.1, 0.5),
+        "rear", ctx.clock.now(),
+    )
+    ctx.semantic.graph.integrate([det], pose)
+    node = ctx.semantic.graph.object("obj_1")
+    assert node.best_pose.x == 1.0 and node.last_seen_pose == pose
+
+
+def _table(ctx):
+    state = ctx.grid.state
+    state[5:17, 15:27] = OCCUPIED
+    state[6:16, 16:26] = UNKNOWN
+
+
+def test_a_fresh_detection_from_where_the_robot_stands_settles_the_sight_test(make_ctx) -> None:
+    # As in the test above the robot stands on the far side of the table from where the object
+    # was seen best, but a camera detected it from right here just now: the cameras see what the
+    # 2D map cannot tell.
+    here = Pose2D(3.0, 1.0, 3.14)
+    ctx, _ = _setup(make_ctx, here, seen_from=Pose2D(1.0, 1.0, 0.0))
+    _table(ctx)
+    _seen_again_from(ctx, here)
+    _verify(ctx)
+    ctx.clock.sleep(0.8)
+    leaf = ReportTarget(ctx, "umbrella")
+    leaf.tick_once()
+    assert leaf.status == Status.SUCCESS and len(ctx.semantic.reports) == 1
+
+
+@pytest.mark.parametrize("wait_s, moved_m", [(1.5, 0.0), (0.5, 0.4)])
+def test_a_stale_or_distant_detection_does_not(make_ctx, wait_s, moved_m) -> None:
+    here = Pose2D(3.0, 1.0, 3.14)
+    ctx, _ = _setup(make_ctx, here, seen_from=Pose2D(1.0, 1.0, 0.0))
+    _table(ctx)
+    _seen_again_from(ctx, here)
+    _verify(ctx)
+    ctx.clock.sleep(wait_s)
+    ctx.observation = dataclasses.replace(ctx.observation, pose=Pose2D(3.0, 1.0 + moved_m, 3.14))
     leaf = ReportTarget(ctx, "umbrella")
     leaf.tick_once()
     assert leaf.status == Status.FAILURE and ctx.semantic.reports == []
