@@ -15,6 +15,9 @@ from scipy import ndimage
 
 from memory.occupancy import FREE, OCCUPIED, UNKNOWN
 
+# A sighting this close to the object is its own position (a known object never seen), metres.
+_MIN_SIGHTING_DISTANCE_M = 0.2
+
 
 @dataclass(frozen=True)
 class Sighting:
@@ -119,7 +122,8 @@ def approach_point(
     sighting: Sighting | None = None,
 ) -> tuple[float, float] | None:
     """The free cell, between ``min_distance_m`` and ``max_distance_m`` from the object, with a
-    known-free ``clearance_m`` around it and line of sight to the object, nearest the robot.
+    known-free ``clearance_m`` around it and line of sight to the object, nearest the robot (for a
+    raised object with a ``sighting``: nearest where it was seen from).
 
     A spot that sees the object past its footprint alone is preferred; only when there is none is
     the object's support (:func:`support_cells`, within ``support_radius_m``) looked over, from
@@ -145,9 +149,16 @@ def approach_point(
     ok &= _clear(state, rows, cols, int(np.ceil(p.clearance_m / resolution)))
     if not ok.any():
         return None
-    to_robot = np.hypot(xs - robot_xy[0], ys - robot_xy[1])
+    # A raised object is seen over what it stands on only from some sides and distances, which the
+    # 2D map cannot tell: the spots nearest where the cameras did see it come first, then the robot.
+    anchor = robot_xy
+    if sighting is not None and sighting.object_z_m > p.support_min_height_m:
+        seen_x, seen_y = sighting.seen_from_xy
+        if math.hypot(seen_x - object_xy[0], seen_y - object_xy[1]) >= _MIN_SIGHTING_DISTANCE_M:
+            anchor = sighting.seen_from_xy
+    to_anchor = np.hypot(xs - anchor[0], ys - anchor[1])
     target_rc = (int(np.clip(np.floor(orow), 0, h - 1)), int(np.clip(np.floor(oc), 0, w - 1)))
-    ranked = np.argsort(np.where(ok, to_robot, np.inf), axis=None)[: int(ok.sum())]
+    ranked = np.argsort(np.where(ok, to_anchor, np.inf), axis=None)[: int(ok.sum())]
     order = [np.unravel_index(flat, ok.shape) for flat in ranked]
     margin = int(np.ceil(p.sight_margin_m / resolution - 1e-9))
     footprint = p.object_radius_m / resolution
@@ -210,7 +221,7 @@ def on_seen_side(
     sx, sy = seen_from_xy[0] - object_xy[0], seen_from_xy[1] - object_xy[1]
     px, py = xy[0] - object_xy[0], xy[1] - object_xy[1]
     norms = math.hypot(sx, sy) * math.hypot(px, py)
-    if math.hypot(sx, sy) < 0.2 or norms == 0.0:
+    if math.hypot(sx, sy) < _MIN_SIGHTING_DISTANCE_M or norms == 0.0:
         return False
     return (px * sx + py * sy) / norms > math.cos(math.radians(max_angle_deg))
 

@@ -162,3 +162,15 @@ def test_the_support_is_looked_over_only_from_the_room_it_was_seen_from() -> Non
     assert on_seen_side((1.2, 1.6), obj, seen.seen_from_xy)
     assert not may_look_over_support(seen_over, 0.1, (0.0, 0.0), (1.2, 1.6), obj, seen, params)
     assert may_look_over_support(seen_over, 0.1, (0.0, 0.0), (2.0, 3.5), obj, seen, params)
+
+
+def test_a_raised_object_is_approached_nearest_where_it_was_seen_from() -> None:
+    # A cup on the table's west end (seen past its footprint from both sides of the table): the
+    # robot is south-east, the cameras saw it from the north-west; the spot goes north-west.
+    state = _table_room()
+    cup, robot, params = (1.45, 2.0), (3.0, 0.6), ApproachParams(max_distance_m=1.1)
+    spot = approach_point(state, 0.1, (0.0, 0.0), cup, robot, params, Sighting((0.8, 3.0), 0.8))
+    assert spot is not None and spot[0] < 1.45 and spot[1] > 2.0
+    # On the floor (not raised) the nearest spot to the robot wins, whatever the sighting.
+    low = approach_point(state, 0.1, (0.0, 0.0), cup, robot, params, Sighting((0.8, 3.0), 0.1))
+    assert low is not None and low[1] < 2.0
