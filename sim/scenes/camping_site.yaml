@@ -134,7 +134,8 @@ objects:
   # campsite C
   - {label: leather jacket, position: [54.3, 33.3], size: [0.45, 0.3, 0.12], color: black, attributes: [leather, zip, biker, jacket]}
   - {label: hiking boots, position: [51.0, 37.5], size: [0.3, 0.12, 0.18], color: saddlebrown, attributes: [leather, laces, ankle-high, rugged sole]}
-  - {label: flashlight, position: [46.5, 33.75], size: [0.2, 0.05, 0.05], color: black, attributes: [battery, light, metal, handheld]}
+  # at the table's west edge: 0.5 m in, no camera (0.5-0.6 m high) saw it over the 0.75 m top
+  - {label: flashlight, position: [46.1, 33.75], size: [0.2, 0.05, 0.05], color: black, attributes: [battery, light, metal, handheld]}
   - {label: short black trash bin, position: [44.8, 36.0], size: [0.3, 0.3, 0.4], color: black, attributes: [plastic, short, open top]}
   # lakeside
   - {label: fishing rod, position: [13.0, 54.0], size: [2.0, 0.05, 0.05], color: olive, attributes: [fibreglass, reel, line, long]}

@@ -191,7 +191,8 @@ objects:
   # corridor
   - {label: fire extinguisher, position: [11.0, 13.8], size: [0.18, 0.18, 0.55], color: red, attributes: [metal, pressurized, safety, hose]}
   # manager office 1
-  - {label: walking cane, position: [4.2, 18.8], size: [0.05, 0.05, 0.9], color: black, attributes: [wooden, curved handle, walking aid, rubber tip]}
+  # beside the desk's end: wedged at (4.2, 18.8) against the desk and walls it showed 18 px at best
+  - {label: walking cane, position: [4.2, 18.3], size: [0.05, 0.05, 0.9], color: black, attributes: [wooden, curved handle, walking aid, rubber tip]}
   - {label: laptop, position: [2.5, 18.6], size: [0.34, 0.24, 0.22], color: black, attributes: [computer, electronic, thin]}  # open (screen up)
   - {label: desk phone, position: [3.6, 18.6], size: [0.2, 0.18, 0.08], color: black, attributes: [telephone, buttons, corded]}
   - {label: potted plant, position: [0.4, 19.5], size: [0.35, 0.35, 0.8], color: forestgreen, attributes: [leafy, ceramic pot, indoor plant]}
