@@ -473,30 +473,6 @@ def _cast(
     return _Caster(grid, ox, oy, ux, uy, reach, has_hit).run()
 
 
-def _beam_box(
-    shape: tuple[int, int],
-    res: float,
-    grid_origin: tuple[float, float],
-    ox: float,
-    oy: float,
-    ux: FloatArray,
-    uy: FloatArray,
-    reach: FloatArray,
-) -> tuple[int, int, int, int] | None:
-    """Grid cell range ``[r_lo, r_hi) x [c_lo, c_hi)`` holding every beam segment, or None if off-grid."""
-    h, w = shape
-    gx, gy = grid_origin
-    ex = ox + reach * ux
-    ey = oy + reach * uy
-    c_lo = max(math.floor((min(float(ex.min()), ox) - gx) / res) - 1, 0)
-    c_hi = min(math.floor((max(float(ex.max()), ox) - gx) / res) + 2, w)
-    r_lo = max(math.floor((min(float(ey.min()), oy) - gy) / res) - 1, 0)
-    r_hi = min(math.floor((max(float(ey.max()), oy) - gy) / res) + 2, h)
-    if c_lo >= c_hi or r_lo >= r_hi:
-        return None
-    return r_lo, r_hi, c_lo, c_hi
-
-
 class _Scratch:
     """Work buffers kept between scans.
 
@@ -700,9 +676,17 @@ class _Caster:
 
     def _bounding_box(self) -> tuple[int, int, int, int] | None:
         """Grid cell range ``[r_lo, r_hi) x [c_lo, c_hi)`` holding every beam segment, or None if off-grid."""
-        return _beam_box(
-            (self.h, self.w), self.res, (self.gx, self.gy), self.ox, self.oy, self.ux, self.uy, self.reach
-        )
+        ex = self.ox + self.reach * self.ux
+        ey = self.oy + self.reach * self.uy
+        c_lo = math.floor((min(float(ex.min()), self.ox) - self.gx) / self.res) - 1
+        c_hi = math.floor((max(float(ex.max()), self.ox) - self.gx) / self.res) + 2
+        r_lo = math.floor((min(float(ey.min()), self.oy) - self.gy) / self.res) - 1
+        r_hi = math.floor((max(float(ey.max()), self.oy) - self.gy) / self.res) + 2
+        c_lo, c_hi = max(c_lo, 0), min(c_hi, self.w)
+        r_lo, r_hi = max(r_lo, 0), min(r_hi, self.h)
+        if c_lo >= c_hi or r_lo >= r_hi:
+            return None
+        return r_lo, r_hi, c_lo, c_hi
 
     def _x_offset(self, col: IntArray) -> FloatArray:
         """Map-frame x of the left boundary of column ``col`` minus the origin x, metres."""
