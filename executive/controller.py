@@ -235,11 +235,16 @@ class PlanController:
             return node.confidence >= c.min_confidence
         return node.confidence >= c.strong_confidence
 
-    def memory_summary(self) -> MemorySummary:
-        """The scene graph as the planner reads it: decided nodes, and candidates that are ready."""
+    def memory_summary(self, with_explored: bool = True) -> MemorySummary:
+        """The scene graph as the planner reads it: decided nodes, and candidates that are ready.
+
+        ``with_explored=False`` leaves ``explored_fraction`` at 0 (a pass over the whole grid
+        that only the reasoner's prompt reads; :meth:`candidate_for` runs every tick).
+        """
         semantic = self.ctx.need_semantic()
         targets = {t.name: list(t.prompts) for t in self.plan.targets} if self.plan else None
-        summary = semantic.graph.summary(targets=targets, explored_fraction=self._explored_fraction())
+        explored = self._explored_fraction() if with_explored else None
+        summary = semantic.graph.summary(targets=targets, explored_fraction=explored)
         nodes = {n.node_id: n for n in semantic.graph.objects()}
         objects = []
         for obj in summary["objects"]:
@@ -259,7 +264,7 @@ class PlanController:
 
     def candidate_for(self, targets: Sequence[TargetLike]) -> str | None:
         """A ready candidate (or verified node) for one of ``targets`` as the planner sees memory."""
-        summary = self.memory_summary()
+        summary = self.memory_summary(with_explored=False)
         for target in targets:
             if not isinstance(target, Target):
                 continue

@@ -135,7 +135,10 @@ objects:
   # hall
   - {label: house keys, position: [9.2, 5.7], size: [0.08, 0.05, 0.02], color: silver, attributes: [metal, keyring, small]}
   # living room
-  - {label: walking cane, position: [10.7, 6.6], size: [0.05, 0.05, 0.9], color: saddlebrown, attributes: [wooden, curved handle, walking aid, rubber tip]}
+  # The cane leans on the armchair's east side. It stood in the 0.5 m gap between the armchair,
+  # the sofa's end and the wall, where the nearest spot a Spot-sized robot can stand is 1.2-1.3 m
+  # away: even the oracle timed out there (apt2-sprained-ankle).
+  - {label: walking cane, position: [10.6, 5.75], size: [0.05, 0.05, 0.9], color: saddlebrown, attributes: [wooden, curved handle, walking aid, rubber tip]}
   - {label: tv remote, position: [12.2, 4.6], size: [0.18, 0.05, 0.02], color: black, attributes: [plastic, buttons, electronic]}
   - {label: book, position: [12.8, 4.6], size: [0.24, 0.17, 0.03], color: darkred, attributes: [hardcover, paper, novel]}
   - {label: television, position: [12.5, 0.35], size: [1.3, 0.1, 0.75], color: black, attributes: [screen, electronic, flat]}

@@ -102,7 +102,8 @@ class VisibilityGraphPlanner:
         Args:
             start_xy: the robot position. Inside the inflation margin it is snapped to the nearest
                 traversable cell within ``start_snap_radius_m``; the path then starts with the short
-                escape segment from the asked start to that cell.
+                escape segment from the asked start to that cell. A start in a pocket that no
+                4-connected path leaves is moved the same way into the goal's component.
             goal_xy: the goal position.
             attempt_unknown: plan through unknown space at ``unknown_cost_factor``; None uses
                 ``params.attempt_unknown``.
@@ -110,10 +111,9 @@ class VisibilityGraphPlanner:
         Returns:
             The path (first point = asked start, last = asked goal) or an error code and message.
         """
-        costmap, graph = self.costmap, self.graph
         attempt = self.params.attempt_unknown if attempt_unknown is None else attempt_unknown
         ep = resolve_endpoints(
-            costmap,
+            self.costmap,
             start_xy,
             goal_xy,
             attempt,
@@ -124,6 +124,18 @@ class VisibilityGraphPlanner:
             return ep
         if ep.goal_snapped:
             ep = self._snap_goal_to_start_side(ep, goal_xy, attempt)
+        return self._search(ep, attempt, start_xy, goal_xy, may_escape=True)
+
+    def _search(
+        self,
+        ep: Endpoints,
+        attempt: bool,
+        start_xy: npt.ArrayLike,
+        goal_xy: npt.ArrayLike,
+        may_escape: bool,
+    ) -> PlanResult:
+        """The shortest path between resolved endpoints: direct, visibility graph, or grid A*."""
+        costmap, graph = self.costmap, self.graph
         direct = float(graph.edge_costs(costmap, ep.start[None], ep.goal[None], attempt)[0])
         direct_len = float(np.linalg.norm(ep.goal - ep.start))
         if ep.start_cell == ep.goal_cell or (math.isfinite(direct) and direct <= direct_len):
@@ -146,7 +158,7 @@ class VisibilityGraphPlanner:
             if clear:
                 return self._result(ep, pts, start_xy, goal_xy, "visibility graph")
             logger.warning("visibility-graph path failed the grid check; falling back to grid A*")
-        return self._fallback(ep, attempt, start_xy, goal_xy)
+        return self._fallback(ep, attempt, start_xy, goal_xy, may_escape)
 
     def _point(self, ep: Endpoints, node: int) -> FloatArray:
         if node == START:
@@ -296,7 +308,8 @@ class VisibilityGraphPlanner:
         """Whether a previously returned map-frame path now touches a blocked cell (re-plan then).
 
         An attempt through unknown space is blocked once the map reveals an obstacle on it. The
-        segment from a snapped start to its free cell is not checked: the robot is already there.
+        escape segment from a snapped start (out of the inflation margin, or out of a pocket) to
+        its free cell is not checked: the robot is already there.
 
         Args:
             path_xy: ``(N, 2)`` waypoints, metres, map frame (as returned by :meth:`plan`).
@@ -305,7 +318,7 @@ class VisibilityGraphPlanner:
         attempt = self.params.attempt_unknown if attempt_unknown is None else attempt_unknown
         pts = self.costmap.to_grid(np.asarray(path_xy, dtype=np.float64).reshape(-1, 2))
         h, w = self.costmap.shape
-        if len(pts) >= 2 and not self.costmap.traversable(attempt)[_cell_of(pts[0], h, w)]:
+        if len(pts) >= 2 and self._is_escape(pts[0], pts[1], attempt):
             pts = pts[1:]
         inside = (pts >= 0).all(axis=1) & (pts[:, 0] < h) & (pts[:, 1] < w)
         if not inside.all():
@@ -320,10 +333,18 @@ class VisibilityGraphPlanner:
         return PlanResult.success(world, note)
 
     def _fallback(
-        self, ep: Endpoints, attempt: bool, start_xy: npt.ArrayLike, goal_xy: npt.ArrayLike
+        self,
+        ep: Endpoints,
+        attempt: bool,
+        start_xy: npt.ArrayLike,
+        goal_xy: npt.ArrayLike,
+        may_escape: bool = False,
     ) -> PlanResult:
         labels = self._components(attempt)
         if labels[ep.start_cell] != labels[ep.goal_cell]:
+            escaped = self._escape_start_pocket(ep, labels) if may_escape else None
+            if escaped is not None:
+                return self._search(escaped, attempt, start_xy, goal_xy, may_escape=False)
             return PlanResult.failure(PlanErrorCode.NO_PATH, "start and goal are not connected on the grid")
         if not self.params.fallback_to_grid:
             return PlanResult.failure(
@@ -354,6 +375,44 @@ class VisibilityGraphPlanner:
         if cell is None:
             return ep
         return dataclasses.replace(ep, goal=np.array([cell[0] + 0.5, cell[1] + 0.5]), goal_cell=cell)
+
+    def _escape_start_pocket(self, ep: Endpoints, labels: npt.NDArray[np.int32]) -> Endpoints | None:
+        """The start moved to the nearest cell (within the start snap radius) of the goal's component.
+
+        A robot can stand where the inflated map leaves it a pocket no 4-connected path leaves: a
+        diagonal chain of free cells between two inflated obstacles, one cell wide, that it
+        squeezed into. Every goal is then "not connected", and a mission that blacklists them all
+        gives up. The escape is a snapped start like one inside the inflation margin: the path
+        begins with the short segment from the asked start to that cell. An inflated obstacle is
+        at least two robot radii wide, more than the snap radius, so the escape never crosses
+        one. None when no such cell is within the radius.
+        """
+        want = labels[ep.goal_cell]
+        radius = self.params.start_snap_radius_m / self.costmap.resolution
+        cell = nearest_cell(lambda rows, cols: labels[rows, cols] == want, labels.shape, ep.start, radius)
+        if cell is None:
+            return None
+        return dataclasses.replace(
+            ep, start=np.array([cell[0] + 0.5, cell[1] + 0.5]), start_cell=cell, start_snapped=True
+        )
+
+    def _is_escape(self, a: FloatArray, b: FloatArray, attempt: bool) -> bool:
+        """Whether the grid segment ``a -> b`` is a path's escape from a snapped start.
+
+        It is when ``a``'s cell is not traversable (a start inside the inflation margin), or when
+        the segment is blocked, no longer than the snap radius, and joins two cells that no
+        4-connected path joins (a start in a pocket; see :meth:`_escape_start_pocket`).
+        """
+        h, w = self.costmap.shape
+        ca, cb = _cell_of(a, h, w), _cell_of(b, h, w)
+        if self.costmap.blocked[ca] or (not attempt and self.costmap.unknown[ca]):
+            return True
+        if float(np.hypot(*(b - a))) > self.params.start_snap_radius_m / self.costmap.resolution + 1.0:
+            return False
+        if bool(self.costmap.checker.clear(a[None], b[None], attempt)[0]):
+            return False
+        labels = self._components(attempt)
+        return bool(labels[ca] != labels[cb])
 
     def _components(self, attempt: bool) -> npt.NDArray[np.int32]:
         """4-connected components of the traversable cells (what 8-moves without corner cutting connect)."""

@@ -285,3 +285,30 @@ def test_a_goal_in_a_wall_snaps_to_the_side_the_robot_can_reach() -> None:
     assert_collision_free(planner, from_west.path)
     from_east = planner.plan((3.5, 2.0), goal)
     assert from_east.ok and planner.costmap.to_grid(from_east.path[-1])[1] > 21.0
+
+
+def test_a_start_in_a_pocket_no_4_connected_path_leaves_escapes_to_the_goals_side() -> None:
+    # The robot stands in a free cell whose four neighbours are blocked; only its diagonal
+    # neighbour (up-left) touches the open map (apartment_1: it squeezed into a diagonal chain of
+    # free cells between two inflated obstacles and every goal came back "not connected").
+    grid = OccupancyGrid((40, 40), RES)
+    grid.state[:] = FREE
+    grid.state[10:30, 10:30] = OCCUPIED
+    grid.state[10, 10] = FREE  # the pocket: its 4-neighbours (9,10) (11,10) (10,9) (10,11)...
+    grid.state[9, 10] = OCCUPIED
+    grid.state[10, 9] = OCCUPIED  # ... are occupied; (9, 9) is the open map, diagonally
+    planner = VisibilityGraphPlanner(PlannerParams(robot_radius_m=0.0, start_snap_radius_m=0.3))
+    planner.update(grid)
+    start = planner.costmap.to_world(np.array([10.5, 10.5]))
+    goal = (3.5, 0.5)
+    result = planner.plan(start, goal)
+    assert result.ok, result.message
+    assert np.array_equal(result.path[0], start) and "snapped" in result.message
+    assert planner.costmap.to_grid(result.path[1]).tolist() == pytest.approx([9.5, 9.5])
+    assert_collision_free(planner, result.path, skip_first=True)
+    assert not planner.path_blocked(result.path)  # the escape is not a blockage to re-plan for
+    # Beyond the snap radius there is no escape: still "not connected".
+    tight = VisibilityGraphPlanner(PlannerParams(robot_radius_m=0.0, start_snap_radius_m=0.1))
+    tight.update(grid)
+    stuck = tight.plan(start, goal)
+    assert stuck.error is PlanErrorCode.NO_PATH and "not connected" in stuck.message
