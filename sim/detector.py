@@ -81,12 +81,14 @@ COLOR_PALETTE: dict[str, RGB] = {
     name: css_color(name)
     for name in (
         "black", "gray", "white", "red", "maroon", "orange", "yellow", "olive", "green", "lime",
-        "teal", "cyan", "navy", "purple", "magenta", "pink", "brown", "tan",
+        "teal", "cyan", "navy", "purple", "magenta", "pink", "brown", "tan", "silver",
     )
 } | {"blue": (0.2, 0.35, 0.9)}
 """Colour names a caption may use, with their RGB in 0..1 (a few well-separated CSS names; "blue"
-sits between CSS blue and royalblue so that both read as blue). No silver or gold: under the
-renderer's shading they are indistinguishable from white/gray and yellow."""
+sits between CSS blue and royalblue so that both read as blue). "silver" is the light neutral
+between gray and white: without it a light or mid grey (silver, darkgray, 0.66-0.75) was nearer
+tan than either neutral and a silver bottle was captioned tan. No gold: under the renderer's
+shading it is indistinguishable from yellow."""
 
 
 @dataclass(frozen=True)

@@ -215,29 +215,40 @@ class FakePlanResult:
 
 
 class StraightLinePlanner:
-    """Plans the straight segment start -> goal; goals listed in ``unreachable`` fail with NO_PATH.
+    """Plans the straight segment start -> goal; goals listed in ``unreachable`` fail with NO_PATH,
+    and so do those in ``unknown`` unless unknown space is attempted.
 
     Attributes:
         updates: every ``update`` call's argument (``None`` for a full build).
         plans: every ``(start, goal)`` asked.
+        attempts: every call's ``attempt_unknown``, in the same order.
     """
 
-    def __init__(self, unreachable: Iterable[tuple[float, float]] = ()) -> None:
+    def __init__(
+        self, unreachable: Iterable[tuple[float, float]] = (), unknown: Iterable[tuple[float, float]] = ()
+    ) -> None:
         self.unreachable = {(round(x, 3), round(y, 3)) for x, y in unreachable}
+        self.unknown = {(round(x, 3), round(y, 3)) for x, y in unknown}
         self.updates: list[GridUpdate | None] = []
         self.plans: list[tuple[tuple[float, float], tuple[float, float]]] = []
+        self.attempts: list[bool | None] = []
 
     def update(self, grid: OccupancyGrid, update: GridUpdate | None) -> None:
         """Record the update."""
         self.updates.append(update)
 
     def plan(self, start_xy: Any, goal_xy: Any, attempt_unknown: bool | None = None) -> FakePlanResult:
-        """The straight segment, or NO_PATH for an unreachable goal."""
+        """The straight segment, or NO_PATH for an unreachable goal (or an ``unknown`` one unless
+        unknown space is attempted)."""
         start = (float(start_xy[0]), float(start_xy[1]))
         goal = (float(goal_xy[0]), float(goal_xy[1]))
         self.plans.append((start, goal))
-        if (round(goal[0], 3), round(goal[1], 3)) in self.unreachable:
+        self.attempts.append(attempt_unknown)
+        key = (round(goal[0], 3), round(goal[1], 3))
+        if key in self.unreachable:
             return FakePlanResult(False, np.empty((0, 2)), 0.0, "NO_PATH", "scripted: unreachable")
+        if key in self.unknown and not attempt_unknown:
+            return FakePlanResult(False, np.empty((0, 2)), 0.0, "NO_PATH", "scripted: in unknown space")
         path = np.array([start, goal], dtype=np.float64)
         return FakePlanResult(True, path, math.dist(start, goal), None, "")
 

@@ -62,11 +62,13 @@ def resolve_endpoints(
         goal_xy: goal ``(x, y)``, metres, map frame.
         attempt_unknown: whether unknown cells are traversable.
         start_snap_m: radius within which a blocked start moves to the nearest traversable cell, metres.
-        goal_snap_m: the same for the goal, metres (0: no snapping).
+        goal_snap_m: the same for the goal, metres (0: no snapping), also for a goal in unknown
+            space when unknown is not attempted.
 
     Returns:
         The validated endpoints, or the failure result (GOAL_OUTSIDE_MAP, START_OCCUPIED,
-        GOAL_OCCUPIED, or NO_PATH for a goal in unknown space that is not attempted).
+        GOAL_OCCUPIED, or NO_PATH for a goal in unknown space that is not attempted and has no
+        traversable cell within the goal snap radius).
     """
     start = costmap.to_grid(np.asarray(start_xy, dtype=np.float64).reshape(2))
     goal = costmap.to_grid(np.asarray(goal_xy, dtype=np.float64).reshape(2))
@@ -88,13 +90,21 @@ def resolve_endpoints(
         start = np.array([start_cell[0] + 0.5, start_cell[1] + 0.5])
     goal_cell = _cell(goal)
     goal_snapped = False
-    if costmap.unknown[goal_cell] and not attempt_unknown:
+    if costmap.unknown[goal_cell] and not attempt_unknown and goal_snap_m <= 0.0:
         return PlanResult.failure(
             PlanErrorCode.NO_PATH, f"goal {_fmt(goal_xy)} is in unknown space and unknown is not attempted"
         )
     if not _traversable(costmap, goal_cell, attempt_unknown):
+        # In an inflated obstacle, or in unknown space that is not attempted (an object on a table
+        # whose top the LiDAR never saw): the nearest traversable cell within the snap radius.
         snapped = _nearest_traversable(costmap, attempt_unknown, goal, goal_snap_m / costmap.resolution)
         if snapped is None:
+            if costmap.unknown[goal_cell]:
+                return PlanResult.failure(
+                    PlanErrorCode.NO_PATH,
+                    f"goal {_fmt(goal_xy)} is in unknown space, unknown is not attempted and no "
+                    f"known traversable cell is within {goal_snap_m} m",
+                )
             return PlanResult.failure(
                 PlanErrorCode.GOAL_OCCUPIED, f"goal {_fmt(goal_xy)} is inside an inflated obstacle"
             )

@@ -223,6 +223,16 @@ def test_colour_measurement_undoes_the_shading() -> None:
     assert nearest_color_name(css_color("gold")) == "yellow"
 
 
+@pytest.mark.parametrize("grey", ["silver", "darkgray", "lightgray", "gray", "white", "dimgray"])
+def test_a_neutral_grey_reads_as_a_neutral_colour(grey: str) -> None:
+    # A silver bottle drawn at 132/255 (0.52 = 0.75 x 0.7 shading) once read as "tan": the
+    # nearest palette entry to a light neutral was a brownish one.
+    level = css_color(grey)[0]
+    pixels = np.full((50, 3), round(255 * level * 0.7), dtype=np.uint8)
+    assert measure_color_name(pixels, 0.7) in {"black", "gray", "silver", "white"}
+    assert measure_color_name(np.full((50, 3), 132, dtype=np.uint8), 0.7) == "silver"
+
+
 def test_description_names_colour_label_and_attributes() -> None:
     assert object_description(BOOTS) == "yellow rain boots, rubber, waterproof"
     rgb_only = replace(MUG, color=(0.0, 0.0, 0.5), color_name=None)

@@ -3,8 +3,11 @@
 from __future__ import annotations
 
 import numpy as np
+import numpy.typing as npt
 from py_trees.common import Status
 
+from memory.occupancy import FREE
+from skills.approach import ApproachParams, approach_point
 from trees.base import MissionBehaviour
 from trees.context import Goal, GoalSource, MissionContext, merge_updates, path_length
 
@@ -18,6 +21,10 @@ class ComputePathToGoal(MissionBehaviour):
 
     SUCCESS with the path written; FAILURE when there is no goal or the planner returns an error
     code (the error is written to ``plan_error`` and the goal is blacklisted so selection moves on).
+    An instance point off the known free floor is planned to a spot that looks at it (see
+    :meth:`_destination`). A goal that is not a frontier (an instance point, an object) with no
+    path in known space is planned once more, to itself, through unknown space before it counts
+    as failed.
     """
 
     def __init__(self, ctx: MissionContext, name: str = "ComputePathToGoal") -> None:
@@ -33,7 +40,13 @@ class ComputePathToGoal(MissionBehaviour):
             self.feedback_message = "no goal to plan to"
             return Status.FAILURE
         self.sync_planner()
-        result = self.ctx.planner.plan(self.ctx.pose.xy, np.asarray(goal.xy, dtype=np.float64))
+        goal_xy = np.asarray(goal.xy, dtype=np.float64)
+        result = self.ctx.planner.plan(self.ctx.pose.xy, self._destination(goal))
+        if not result.ok and goal.kind != GoalSource.FRONTIER:
+            # Something seen (an instance point, an object) beyond the known map, or on a table top
+            # the LiDAR never saw: head for it through unknown space; the path is re-planned as
+            # the map fills in (IsPathClear).
+            result = self.ctx.planner.plan(self.ctx.pose.xy, goal_xy, attempt_unknown=True)
         if not result.ok:
             self.write(self.ctx.keys.plan_error, result)
             self.clear(self.ctx.keys.path)
@@ -53,6 +66,32 @@ class ComputePathToGoal(MissionBehaviour):
         )
         self.feedback_message = f"path {path_length(path):.1f} m, {len(path)} waypoints"
         return Status.SUCCESS
+
+    def _destination(self, goal: Goal) -> npt.NDArray[np.float64]:
+        """Where to plan to: the goal itself, except for an instance point off the known free floor.
+
+        An instance point is where a detection's 3D centre lies: on a table top, on a shelf, or
+        in unknown space under what the LiDAR saw. The robot is to look at it from near by, so
+        the destination is a known-free spot with a line of sight to it
+        (:func:`skills.approach.approach_point`) when the map offers one. The goal on the
+        blackboard stays the point (its validity and retirement are judged there).
+        """
+        goal_xy = np.asarray(goal.xy, dtype=np.float64)
+        if goal.kind != GoalSource.INSTANCE:
+            return goal_xy
+        grid, pose = self.ctx.grid, self.ctx.pose
+        cell = grid.world_to_cell(goal_xy.reshape(1, 2))[0]
+        if bool(grid.in_bounds(cell.reshape(1, 2))[0]) and grid.state[cell[0], cell[1]] == FREE:
+            return goal_xy
+        spot = approach_point(
+            grid.state,
+            grid.resolution,
+            grid.origin,
+            goal.xy,
+            (pose.x, pose.y),
+            ApproachParams(clearance_m=self.ctx.robot_radius_m),
+        )
+        return goal_xy if spot is None else np.asarray(spot, dtype=np.float64)
 
     def sync_planner(self) -> None:
         """Feed the planner every map update since the last plan (a full build the first time)."""

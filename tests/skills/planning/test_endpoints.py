@@ -79,3 +79,14 @@ def test_goal_snapping_when_enabled() -> None:
     ep = resolve_endpoints(costmap(), (0.25, 0.35), (0.81, 0.55), False, start_snap_m=0.0, goal_snap_m=0.2)
     assert isinstance(ep, Endpoints) and ep.goal_snapped and ep.goal_cell == (5, 7)
     assert np.array_equal(ep.goal, [5.5, 7.5])
+
+
+def test_a_goal_in_unknown_space_snaps_to_known_space_when_snapping_is_enabled() -> None:
+    # An object on a table: the LiDAR saw the table's edge, never its top, so the object's own
+    # position is unknown space; the robot is to go next to it, not into unknown space.
+    ep = resolve_endpoints(costmap(), (1.55, 0.55), (1.75, 1.75), False, start_snap_m=0.0, goal_snap_m=0.35)
+    assert isinstance(ep, Endpoints) and ep.goal_snapped
+    assert ep.goal_cell in {(14, 17), (17, 14)}  # 0.3 m away: the nearest known free cells
+    too_far = resolve_endpoints(costmap(), (1.55, 0.55), (1.75, 1.75), False, start_snap_m=0.0, goal_snap_m=0.2)
+    assert code_of(too_far) is PlanErrorCode.NO_PATH
+    assert isinstance(too_far, PlanResult) and "unknown space" in too_far.message

@@ -2,7 +2,7 @@ import numpy as np
 import py_trees
 from py_trees.common import Status
 
-from memory.occupancy import GridUpdate
+from memory.occupancy import FREE, OCCUPIED, UNKNOWN, GridUpdate, OccupancyGrid
 from memory.types import Pose2D
 from trees.actions.compute_path_to_goal import ComputePathToGoal
 from trees.context import Goal, GoalSource
@@ -50,3 +50,45 @@ def test_no_goal_is_a_failure_without_planning(make_ctx) -> None:
     leaf = ComputePathToGoal(ctx)
     leaf.tick_once()
     assert leaf.status == Status.FAILURE and planner.plans == []
+
+
+def test_an_instance_goal_beyond_the_known_map_is_planned_through_unknown_space(make_ctx) -> None:
+    bb = py_trees.blackboard.Blackboard
+    planner = StraightLinePlanner(unknown=[(4.0, 5.0)])
+    ctx = make_ctx(planner=planner)
+    bb.set(ctx.keys.goal, Goal((4.0, 5.0), GoalSource.INSTANCE))
+    leaf = ComputePathToGoal(ctx)
+    leaf.tick_once()
+    assert leaf.status == Status.SUCCESS and planner.attempts == [None, True]
+    assert ctx.blacklist.blocked(np.array([[4.0, 5.0]]), 0.0).tolist() == [False]
+    # A frontier there is not: it is only worth visiting in known space, and is blacklisted.
+    planner.attempts.clear()
+    bb.set(ctx.keys.goal, Goal((4.0, 5.0), GoalSource.FRONTIER))
+    leaf.tick_once()
+    assert leaf.status == Status.FAILURE and planner.attempts == [None]
+    assert ctx.blacklist.blocked(np.array([[4.0, 5.0]]), 0.0).tolist() == [True]
+
+
+def test_an_instance_point_on_a_table_is_planned_to_a_spot_that_looks_at_it(make_ctx) -> None:
+    grid = OccupancyGrid((100, 100), 0.1)
+    grid.state[:] = FREE
+    grid.state[50:56, 40:71] = OCCUPIED  # a table, y 5.0-5.6 m, x 4.0-7.1 m (its edge, as mapped)
+    grid.state[51:55, 41:70] = UNKNOWN  # its top, never seen by the LiDAR
+    planner = StraightLinePlanner()
+    ctx = make_ctx(planner=planner, grid=grid, pose=Pose2D(1.0, 1.0, 0.0))
+    bb = py_trees.blackboard.Blackboard
+    bottle = Goal((5.5, 5.3), GoalSource.INSTANCE)
+    bb.set(ctx.keys.goal, bottle)
+    leaf = ComputePathToGoal(ctx)
+    leaf.tick_once()
+    assert leaf.status == Status.SUCCESS
+    spot = np.array(planner.plans[-1][1])
+    assert 0.5 <= np.hypot(*(spot - bottle.xy)) <= 1.1 and spot[1] < 5.0  # beside the table
+    row, col = grid.world_to_cell(spot.reshape(1, 2))[0]
+    assert grid.state[row, col] == FREE
+    assert bb.get(ctx.keys.goal) == bottle  # the goal stays the point: it is retired there
+    # On the free floor the point itself is the destination; so is any other kind of goal.
+    for goal in (Goal((2.0, 2.0), GoalSource.INSTANCE), Goal((5.5, 5.3), GoalSource.OBJECT)):
+        bb.set(ctx.keys.goal, goal)
+        leaf.tick_once()
+        assert planner.plans[-1][1] == goal.xy
