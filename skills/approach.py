@@ -17,6 +17,8 @@ from memory.occupancy import FREE, OCCUPIED, UNKNOWN
 
 # A sighting this close to the object is its own position (a known object never seen), metres.
 _MIN_SIGHTING_DISTANCE_M = 0.2
+# Added to the rank of spots beyond the preferred distance (more than any distance on a map), metres.
+_FAR_TIER_M = 1.0e6
 
 
 @dataclass(frozen=True)
@@ -58,6 +60,11 @@ class ApproachParams:
         support_min_height_m: and only for an object whose centre is higher than this above the
             floor, metres: an object on the floor stands on nothing (the unknown cells behind it
             reach the wall it stands by).
+        preferred_distance_m: spots at most this far are tried first, metres: the object's
+            position is an estimate (a long object's centroid is drawn towards the face the
+            cameras saw, 0.3 m off for a 1.5 m pallet jack), and the robot stops up to the path
+            follower's goal tolerance short of the spot; standing closer keeps the report inside
+            the success radius.
     """
 
     min_distance_m: float = 0.5
@@ -68,6 +75,7 @@ class ApproachParams:
     support_radius_m: float = 0.7
     seen_side_deg: float = 135.0
     support_min_height_m: float = 0.45
+    preferred_distance_m: float = 0.9
 
     def __post_init__(self) -> None:
         if not 0.0 <= self.min_distance_m < self.max_distance_m:
@@ -123,7 +131,8 @@ def approach_point(
 ) -> tuple[float, float] | None:
     """The free cell, between ``min_distance_m`` and ``max_distance_m`` from the object, with a
     known-free ``clearance_m`` around it and line of sight to the object, nearest the robot (for a
-    raised object with a ``sighting``: nearest where it was seen from).
+    raised object with a ``sighting``: nearest where it was seen from); cells within
+    ``preferred_distance_m`` of the object are tried before the farther ones.
 
     A spot that sees the object past its footprint alone is preferred; only when there is none is
     the object's support (:func:`support_cells`, within ``support_radius_m``) looked over, from
@@ -157,8 +166,10 @@ def approach_point(
         if math.hypot(seen_x - object_xy[0], seen_y - object_xy[1]) >= _MIN_SIGHTING_DISTANCE_M:
             anchor = sighting.seen_from_xy
     to_anchor = np.hypot(xs - anchor[0], ys - anchor[1])
+    # Spots within the preferred distance come first, each tier nearest the anchor first.
+    rank = to_anchor + np.where(dist > p.preferred_distance_m, _FAR_TIER_M, 0.0)
     target_rc = (int(np.clip(np.floor(orow), 0, h - 1)), int(np.clip(np.floor(oc), 0, w - 1)))
-    ranked = np.argsort(np.where(ok, to_anchor, np.inf), axis=None)[: int(ok.sum())]
+    ranked = np.argsort(np.where(ok, rank, np.inf), axis=None, kind="stable")[: int(ok.sum())]
     order = [np.unravel_index(flat, ok.shape) for flat in ranked]
     margin = int(np.ceil(p.sight_margin_m / resolution - 1e-9))
     footprint = p.object_radius_m / resolution

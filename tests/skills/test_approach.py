@@ -36,7 +36,20 @@ def test_spot_is_within_the_ring_free_clear_and_nearest_the_robot() -> None:
     d = np.hypot(spot[0] - 2.0, spot[1] - 2.0)
     assert 0.5 <= d <= 1.0
     assert spot[0] < 2.0  # on the robot's side
-    assert spot == pytest.approx((1.05, 1.95), abs=0.11)
+    assert spot == pytest.approx((1.15, 1.95), abs=0.11)  # the preferred 0.9 m, not the ring's edge
+    edge = approach_point(
+        state, 0.1, (0.0, 0.0), (2.0, 2.0), (0.5, 2.0), ApproachParams(0.5, 1.0, 0.2, preferred_distance_m=1.0)
+    )
+    assert edge == pytest.approx((1.05, 1.95), abs=0.11)
+
+
+def test_a_spot_beyond_the_preferred_distance_is_taken_when_no_nearer_one_is_free() -> None:
+    state = _room()
+    state[17:23, 12:28] = OCCUPIED  # a pallet jack, 1.6 m x 0.6 m, centred on the object
+    params = ApproachParams(clearance_m=0.3, preferred_distance_m=0.6)  # beside it is >= 0.65 m
+    spot = approach_point(state, 0.1, (0.0, 0.0), (2.0, 2.0), (0.5, 3.5), params)
+    assert spot is not None and 0.6 < np.hypot(spot[0] - 2.0, spot[1] - 2.0) <= 1.1
+    assert spot[1] > 2.3  # beside its north face, the robot's side
 
 
 def test_a_wall_between_forces_the_far_side_and_unknown_space_is_never_chosen() -> None:

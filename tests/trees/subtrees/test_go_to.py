@@ -31,8 +31,9 @@ from trees.subtrees.recovery import RecoveryParams
 UMBRELLA = TargetQuery("umbrella")
 START = Pose2D(1.05, 1.05, 0.0)
 OBJECT_XY = (4.0, 1.05)
-# The approach point nearest the robot, 1.05 m short of the object: 1.9 m of driving.
-SPOT = (2.95, 1.05)
+# The approach point nearest the robot within the preferred 0.9 m: 0.85 m short of the object,
+# 2.1 m of driving.
+SPOT = (3.15, 1.05)
 CODE = {Status.RUNNING: "R", Status.SUCCESS: "S", Status.FAILURE: "F", Status.INVALID: "-"}
 
 
