@@ -70,12 +70,13 @@ def test_stands_on_the_free_spot_nearest_the_robot_within_reach(make_ctx) -> Non
     leaf.tick_once()
     assert leaf.status == Status.SUCCESS
     goal = _goal(ctx)
-    # Robot at (1, 1), object at (5, 5): the disc of max_distance_m = 1.1 m around the object is
-    # nearest the robot at the cell centre (4.25, 4.25) (1.06 m from the object).
-    assert goal.xy == pytest.approx((4.25, 4.25))
+    # Robot at (1, 1), object at (5, 5): the disc of preferred_distance_m = 0.9 m around the
+    # object is nearest the robot at the cell centre (4.45, 4.35) (0.85 m from the object; the
+    # diagonal cell (4.35, 4.35) is 0.92 m away; ties go to the lower row).
+    assert goal.xy == pytest.approx((4.45, 4.35))
     assert goal.kind == GoalSource.OBJECT
     assert goal.score == pytest.approx(0.8) and goal.selected_t == 2.5
-    assert leaf.feedback_message.startswith("approach point (4.2, 4.2)")
+    assert leaf.feedback_message.startswith(f"approach point ({goal.xy[0]:.1f}, {goal.xy[1]:.1f})")
 
 
 def test_a_wall_between_robot_and_object_moves_the_spot_to_where_it_can_see(make_ctx) -> None:
