@@ -1,6 +1,6 @@
 """Target-set accuracy of a reasoner's first plan on the seen and unseen instruction sets.
 
-``python -m executive.reasoner_eval [--json FILE] [--set seen|unseen|blind|blind2|dev2|dev3|all]`` prints
+``python -m executive.reasoner_eval [--json FILE] [--set seen|unseen|blind|blind2|dev2|dev3|dev4|all]`` prints
 each set's accuracy, the per-kind breakdown, every failure and the decomposition latency.
 
 Definitions (also in docs/reasoner.md):
@@ -49,6 +49,7 @@ SETS = {
     "blind2": EVAL_DIR / "unseen_blind2.yaml",
     "dev2": EVAL_DIR / "unseen_dev2.yaml",
     "dev3": EVAL_DIR / "unseen_dev3.yaml",
+    "dev4": EVAL_DIR / "unseen_dev4.yaml",
 }
 """The instruction sets: ``seen`` (the knowledge base's own kinds), ``unseen`` (concepts outside
 it, written before tuning but read since: a development set now), ``blind`` (written on
@@ -58,7 +59,10 @@ run several times for its totals; never used for tuning), ``dev2`` (a second dev
 of everyday concepts outside the knowledge base, written before it was first measured; read and
 used for tuning like ``unseen``), ``dev3`` (a third development set over the domains of the
 broadened knowledge base, written before that knowledge and before it was first measured; read and
-used for development)."""
+used for development), ``dev4`` (a fourth development set weighted towards social occasions and
+implicit needs, written on 2026-12-14 in round 5 from the writer's judgement before reading the
+knowledge base or the reasoner in detail and before it was first measured; read and used for
+development)."""
 HELD_OUT = frozenset({"blind", "blind2"})
 """Sets whose failures are not printed (only their totals), so reading them cannot tune the reasoner;
 ``--show-held-out-failures`` prints them anyway."""

@@ -5,7 +5,8 @@ this module is also runnable on its own (``python -m executive.ros.cli ros ...``
 imports rclpy until a command runs, so ``vlnav --help`` works without the ROS wheels.
 
 Both commands run until interrupted (Ctrl-C or SIGTERM: a clean shutdown, exit status 0),
-``vlnav sim-ros --duration S`` until ``S`` simulated seconds have passed. Errors in
+``vlnav sim-ros --duration S`` until ``S`` simulated seconds have passed; a process that served
+ends with ``os._exit`` once everything is closed and flushed (see ``_exit_now``). Errors in
 what the operator gave (a bad parameter file, an unknown scene, rclpy missing) print one line and
 exit with status 2.
 """
@@ -14,10 +15,12 @@ from __future__ import annotations
 
 import argparse
 import logging
+import os
 import sys
 import time
 from collections.abc import Callable, Sequence
 from pathlib import Path
+from typing import NoReturn
 
 log = logging.getLogger(__name__)
 
@@ -68,6 +71,21 @@ def add_ros_commands(subparsers: argparse._SubParsersAction) -> dict[str, Handle
     return dict(COMMANDS)
 
 
+def _exit_now(code: int) -> NoReturn:
+    """End a process that served ROS: flush what it wrote, then exit without interpreter teardown.
+
+    By here the node (or bridge) is closed: its mission stopped, its run folder written and
+    closed, rclpy shut down. What teardown would still do is finalise native extensions with their
+    threads (DDS, the executor's) possibly alive; a clean shutdown was seen to end in a
+    segmentation fault (exit -11) there once in CI. Only the serving paths come here; errors in
+    the operator's input return their status to ``main`` as usual.
+    """
+    logging.shutdown()
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(code)
+
+
 def _init_rclpy() -> None:
     from executive.ros import ensure_ros_environment
 
@@ -111,20 +129,22 @@ def cmd_ros(args: argparse.Namespace) -> int:
         print(f"vlnav ros: reasoner: {exc}", file=sys.stderr)
         rclpy.try_shutdown()
         return 2
+    code = 0
     try:
         node.start()
         if args.instruction is not None:
             node.start_mission(args.instruction)
         while rclpy.ok():
             if args.exit_after_mission and args.instruction is not None and node.wait(0.2):
-                return 0 if node.status().get("outcome") == "succeeded" else 1
+                code = 0 if node.status().get("outcome") == "succeeded" else 1
+                break
             time.sleep(0.2)
-        return 0
     except KeyboardInterrupt:  # Ctrl-C is how an operator stops it: a clean exit
-        return 0
+        code = 0
     finally:
         node.close()
         rclpy.try_shutdown()
+    _exit_now(code)
 
 
 def cmd_sim_ros(args: argparse.Namespace) -> int:
@@ -157,12 +177,12 @@ def cmd_sim_ros(args: argparse.Namespace) -> int:
     bridge = SimBridge(params)
     try:
         bridge.run()
-        return 0
     except KeyboardInterrupt:  # Ctrl-C is how an operator stops it: a clean exit
-        return 0
+        pass
     finally:
         bridge.close()
         rclpy.try_shutdown()
+    _exit_now(0)
 
 
 COMMANDS: dict[str, Handler] = {"ros": cmd_ros, "sim-ros": cmd_sim_ros}
