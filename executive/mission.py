@@ -276,6 +276,8 @@ class MissionExecutive:
         """Take the latest observation and integrate its scan into the map."""
         obs = ctx.robot.observe()
         ctx.observation = obs
+        if obs.cameras:
+            ctx.eye_height_m = min(float(frame.position[2]) for frame in obs.cameras)
         update = ctx.grid.integrate_scan(obs.pose, obs.scan)
         ctx.map_updates.push(update, obs.pose)
 

@@ -19,6 +19,8 @@ from memory.occupancy import FREE, OCCUPIED, UNKNOWN
 _MIN_SIGHTING_DISTANCE_M = 0.2
 # Added to the rank of spots beyond the preferred distance (more than any distance on a map), metres.
 _FAR_TIER_M = 1.0e6
+EYE_MARGIN_M = 0.1
+"""How far above the cameras an object's centre must be to count as above them, metres."""
 
 
 @dataclass(frozen=True)
@@ -64,7 +66,10 @@ class ApproachParams:
             position is an estimate (a long object's centroid is drawn towards the face the
             cameras saw, 0.3 m off for a 1.5 m pallet jack), and the robot stops up to the path
             follower's goal tolerance short of the spot; standing closer keeps the report inside
-            the success radius.
+            the success radius. Not for an object whose centre is more than ``eye_margin_m``
+            above ``eye_height_m`` (the cameras' height, metres; None: unknown): on a vanity
+            above the cameras, it is hidden by the vanity's edge from close by (a first aid kit
+            seen at 2.6 m, not at 0.9 m).
     """
 
     min_distance_m: float = 0.5
@@ -76,6 +81,8 @@ class ApproachParams:
     seen_side_deg: float = 135.0
     support_min_height_m: float = 0.45
     preferred_distance_m: float = 0.9
+    eye_height_m: float | None = None
+    eye_margin_m: float = EYE_MARGIN_M
 
     def __post_init__(self) -> None:
         if not 0.0 <= self.min_distance_m < self.max_distance_m:
@@ -120,6 +127,20 @@ def line_of_sight(
     return not bool((state[cells[:, 0], cells[:, 1]] == OCCUPIED).any())
 
 
+def above_the_eyes(object_z_m: float, eye_height_m: float | None, margin_m: float = EYE_MARGIN_M) -> bool:
+    """Whether an object's centre (``object_z_m`` above the floor) is more than ``margin_m`` above
+    the cameras (``eye_height_m``; None: unknown, never above), metres.
+
+    A small object's centre lies a few centimetres above what it stands on, so such a centre marks
+    a support whose top is above the cameras, whose edge hides the object from close by.
+    """
+    return eye_height_m is not None and object_z_m > eye_height_m + margin_m
+
+
+def _above_the_eyes(sighting: Sighting | None, p: ApproachParams) -> bool:
+    return sighting is not None and above_the_eyes(sighting.object_z_m, p.eye_height_m, p.eye_margin_m)
+
+
 def approach_point(
     state: npt.NDArray[np.int8],
     resolution: float,
@@ -132,7 +153,8 @@ def approach_point(
     """The free cell, between ``min_distance_m`` and ``max_distance_m`` from the object, with a
     known-free ``clearance_m`` around it and line of sight to the object, nearest the robot (for a
     raised object with a ``sighting``: nearest where it was seen from); cells within
-    ``preferred_distance_m`` of the object are tried before the farther ones.
+    ``preferred_distance_m`` of the object are tried before the farther ones, unless the object
+    is above the cameras (``eye_height_m``).
 
     A spot that sees the object past its footprint alone is preferred; only when there is none is
     the object's support (:func:`support_cells`, within ``support_radius_m``) looked over, from
@@ -166,8 +188,11 @@ def approach_point(
         if math.hypot(seen_x - object_xy[0], seen_y - object_xy[1]) >= _MIN_SIGHTING_DISTANCE_M:
             anchor = sighting.seen_from_xy
     to_anchor = np.hypot(xs - anchor[0], ys - anchor[1])
-    # Spots within the preferred distance come first, each tier nearest the anchor first.
-    rank = to_anchor + np.where(dist > p.preferred_distance_m, _FAR_TIER_M, 0.0)
+    # Spots within the preferred distance come first, each tier nearest the anchor first; not for
+    # an object above the cameras (on a vanity: from close by, the vanity's edge hides it).
+    rank = to_anchor
+    if not _above_the_eyes(sighting, p):
+        rank = rank + np.where(dist > p.preferred_distance_m, _FAR_TIER_M, 0.0)
     target_rc = (int(np.clip(np.floor(orow), 0, h - 1)), int(np.clip(np.floor(oc), 0, w - 1)))
     ranked = np.argsort(np.where(ok, rank, np.inf), axis=None, kind="stable")[: int(ok.sum())]
     order = [np.unravel_index(flat, ok.shape) for flat in ranked]

@@ -141,6 +141,8 @@ class MissionContext:
             same block) is blacklisted.
         semantic: detector, scene graph, instance points, VL scores (missions with targets).
         worker: runs slow calls (reasoner verification) off the tick; ``None`` runs them inline.
+        eye_height_m: height of the lowest camera's optical centre above the floor, metres, from
+            the latest observation with a frame (None before any).
     """
 
     robot: Robot
@@ -156,6 +158,7 @@ class MissionContext:
     max_goal_failures: int = 2
     semantic: SemanticMemory | None = None
     worker: Executor | None = None
+    eye_height_m: float | None = None
     _goal_failures: dict[tuple[float, float], int] = field(default_factory=dict, repr=False)
 
     def report_goal_failure(self, goal_xy: tuple[float, float], reason: str, immediate: bool = False) -> bool:

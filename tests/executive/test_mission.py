@@ -1,5 +1,6 @@
 """The mission loop tick by tick over fakes: success, deadline, cancel, leaf exceptions."""
 
+import dataclasses
 import threading
 
 import numpy as np
@@ -9,7 +10,7 @@ from py_trees.common import Status
 
 from executive.mission import MissionExecutive, MissionLimits, MissionOutcome
 from memory.occupancy import UNKNOWN, OccupancyGrid
-from memory.types import Pose2D
+from memory.types import CameraFrame, CameraIntrinsics, Observation, Pose2D
 from trees.base import MissionBehaviour
 from trees.context import MissionContext
 from trees.fakes import FakeRobot, GridLidar, ManualClock, ScriptedBehaviour, StraightLinePlanner
@@ -131,3 +132,34 @@ def test_limits_are_validated() -> None:
 def test_run_before_setup_is_an_error() -> None:
     with pytest.raises(RuntimeError, match="setup"):
         MissionExecutive(MissionLimits()).run()
+
+
+class _RobotWithACamera(FakeRobot):
+    """Every other observation carries one frame from a camera 0.6 m above the floor."""
+
+    def observe(self) -> Observation:
+        obs = super().observe()
+        self.observations = getattr(self, "observations", 0) + 1
+        if self.observations % 2:
+            return obs
+        frame = CameraFrame(
+            name="front",
+            t=obs.t,
+            rgb=np.zeros((2, 2, 3), dtype=np.uint8),
+            depth=np.ones((2, 2), dtype=np.float32),
+            segmentation=np.full((2, 2), -1, dtype=np.int32),
+            intrinsics=CameraIntrinsics(2, 2, 1.0, 1.0, 1.0, 1.0),
+            position=(obs.pose.x, obs.pose.y, 0.6),
+            yaw=obs.pose.yaw,
+        )
+        return dataclasses.replace(obs, cameras=(frame,))
+
+
+def test_the_cameras_height_is_kept_from_the_latest_frame() -> None:
+    ctx = _ctx("mission_eyes")
+    ctx.robot = _RobotWithACamera(Pose2D(1.0, 1.0, 0.0), scan_fn=GridLidar(_world(), 0.1, max_range=2.0))
+    assert ctx.eye_height_m is None
+    executive = MissionExecutive(MissionLimits(time_limit_s=0.5, tick_hz=10.0))
+    executive.setup(ctx, ScriptedBehaviour("Wait", [Status.RUNNING]))
+    executive.run()
+    assert ctx.eye_height_m == pytest.approx(0.6)  # also after the frameless observations

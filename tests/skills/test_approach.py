@@ -187,3 +187,21 @@ def test_a_raised_object_is_approached_nearest_where_it_was_seen_from() -> None:
     # On the floor (not raised) the nearest spot to the robot wins, whatever the sighting.
     low = approach_point(state, 0.1, (0.0, 0.0), cup, robot, params, Sighting((0.8, 3.0), 0.1))
     assert low is not None and low[1] < 2.0
+
+
+def test_an_object_above_the_cameras_is_approached_from_where_it_was_seen_not_from_close_by() -> None:
+    # A first aid kit on a 0.85 m vanity, centre 0.91 m: the 0.6 m cameras saw it from 2.6 m; from
+    # 0.9 m the vanity's edge hides it. The robot's nearest preferred spot is not taken.
+    state = _room()
+    state[18:24, 20:26] = OCCUPIED  # the vanity, x 2.0-2.6, y 1.8-2.4
+    kit, robot = (2.1, 2.1), (1.8, 3.6)
+    seen = Sighting((0.5, 2.1), 0.91)
+    low_eyes = ApproachParams(clearance_m=0.2, eye_height_m=0.6)
+    spot = approach_point(state, 0.1, (0.0, 0.0), kit, robot, low_eyes, seen)
+    assert spot is not None and np.hypot(spot[0] - kit[0], spot[1] - kit[1]) > 0.9
+    assert spot[0] < 1.25  # on the side it was seen from, as far out as the ring allows
+    # With cameras above it (or the cameras' height unknown) the preferred distance comes first.
+    high_eyes = ApproachParams(clearance_m=0.2, eye_height_m=1.2)
+    for params in (high_eyes, ApproachParams(clearance_m=0.2)):
+        near = approach_point(state, 0.1, (0.0, 0.0), kit, robot, params, seen)
+        assert near is not None and np.hypot(near[0] - kit[0], near[1] - kit[1]) <= 0.9

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 from py_trees.common import Status
 
 from skills.approach import ApproachParams, Sighting, approach_point
@@ -14,6 +16,7 @@ class SelectApproachGoal(MissionBehaviour):
     """Write a goal near the verified node: a known-free spot with a clear line of sight, close
     enough to report (``skills.approach``); when the map offers no such spot yet, the object's own
     position (the planner snaps it to the nearest free cell). FAILURE when nothing was verified.
+    The cameras' height, unless ``params`` set one, is the mission's latest (``eye_height_m``).
     """
 
     def __init__(
@@ -32,8 +35,11 @@ class SelectApproachGoal(MissionBehaviour):
         grid, pose = self.ctx.grid, self.ctx.pose
         object_xy = (node.centroid[0], node.centroid[1])
         sighting = Sighting((node.best_pose.x, node.best_pose.y), node.centroid[2])
+        params = self.params
+        if params.eye_height_m is None and self.ctx.eye_height_m is not None:
+            params = dataclasses.replace(params, eye_height_m=self.ctx.eye_height_m)
         spot = approach_point(
-            grid.state, grid.resolution, grid.origin, object_xy, (pose.x, pose.y), self.params, sighting
+            grid.state, grid.resolution, grid.origin, object_xy, (pose.x, pose.y), params, sighting
         )
         if spot is None:
             spot = object_xy

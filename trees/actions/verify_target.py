@@ -11,6 +11,7 @@ import numpy as np
 from py_trees.common import Status
 
 from memory.scene_graph import ObjectNode, ObjectStatus
+from skills.approach import above_the_eyes
 from skills.instances import RetireReason
 from skills.verification import (
     CandidateView,
@@ -226,7 +227,9 @@ class ConfirmTarget(VerifyTarget):
     ``caption_wait_s`` of mission time for one (the cameras fire in turn, so one may not have
     looked yet) and then asks. When none comes: with no detection at all of the node during the
     wait, the detector no longer takes it for the target from close by (a duffel bag scored a
-    "medical kit" from 4 m) and the node is rejected; when the close-up detections went to another
+    "medical kit" from 4 m) and the node is rejected, unless its centre is above the cameras
+    (``skills.approach.above_the_eyes``: on a vanity, whose edge hides it from close by, a towel
+    seen from 3 m); when the close-up detections went to another
     node of the same object (a 2 m fishing rod makes two nodes, one per end), a node within
     ``same_object_radius_m`` that was detected meanwhile, has a caption and was rejected for this
     target takes this node down with it; otherwise the detection stands. SUCCESS when the node
@@ -302,9 +305,12 @@ class ConfirmTarget(VerifyTarget):
         or a rejected twin was detected meanwhile, else SUCCESS (the detection stands)."""
         name = self.target.name
         wait = self.confirm.caption_wait_s
-        if self.confirm.reject_if_not_redetected and node.observations <= self._seen_before.get(
-            node.node_id, 0
-        ):
+        unseen = node.observations <= self._seen_before.get(node.node_id, 0)
+        if self.confirm.reject_if_not_redetected and unseen:
+            if above_the_eyes(node.centroid[2], self.ctx.eye_height_m):
+                # On a vanity above the cameras: from close by its edge hides the object.
+                self.feedback_message = f"{node.node_id} is above the cameras: the detection stands"
+                return Status.SUCCESS
             return self._reject(node, f"not detected again in {wait:.1f} s by it")
         for other in self._neighbours(node):
             seen_meanwhile = other.observations > self._seen_before.get(other.node_id, 0)

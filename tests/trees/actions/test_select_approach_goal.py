@@ -100,3 +100,16 @@ def test_an_unknown_neighbourhood_falls_back_to_the_object_position(make_ctx) ->
     assert leaf.status == Status.SUCCESS
     assert _goal(ctx).xy == (5.0, 5.0)
     assert leaf.feedback_message.startswith("object position")
+
+
+def test_an_object_above_the_cameras_is_not_approached_from_close_by(make_ctx) -> None:
+    # The node's centre is 0.5 m up; with the cameras at 0.3 m (the mission's latest frame) it
+    # stands above them, and the spot nearest where it was seen from wins over the nearer ring.
+    ctx = _setup(make_ctx)
+    ctx.eye_height_m = 0.3
+    _verify(ctx)
+    SelectApproachGoal(ctx).tick_once()
+    assert _goal(ctx).xy == pytest.approx((4.25, 4.25))  # 1.06 m out, towards (1, 1)
+    ctx.eye_height_m = 0.6  # cameras above it: the preferred 0.9 m ring first
+    SelectApproachGoal(ctx).tick_once()
+    assert _goal(ctx).xy == pytest.approx((4.45, 4.35))

@@ -499,3 +499,21 @@ def test_confirm_rejects_a_node_no_detection_reached_while_waiting_by_it(make_ct
     _uncaptioned_close_up(semantic, 1.0)
     assert _run(leaf, ctx, 2) == [Status.RUNNING, Status.SUCCESS]
     assert _statuses(semantic)["obj_3"] == ObjectStatus.VERIFIED and _verified(ctx).node_id == "obj_3"
+
+
+def test_confirm_keeps_a_node_above_the_cameras_that_no_detection_reached(make_ctx) -> None:
+    # On a vanity above the cameras the object is hidden from close by: not seeing it again from
+    # the approach spot says nothing about it, so the detection stands.
+    ctx, semantic, _ = _setup(make_ctx)
+    _verify_uncaptioned_obj_3(ctx)
+    ctx.eye_height_m = semantic.graph.object("obj_3").centroid[2] - 0.2
+    verifier = RecordingVerifier(VerifierAnswer(None, {}, "must not be asked"))
+    leaf = ConfirmTarget(ctx, UMBRELLA, verifier, confirm=ConfirmParams(caption_wait_s=0.5))
+    assert _run(leaf, ctx, 3) == [Status.RUNNING, Status.RUNNING, Status.SUCCESS]
+    assert _statuses(semantic)["obj_3"] != ObjectStatus.REJECTED and "above the cameras" in leaf.feedback_message
+    # With the cameras above it, the same wait rejects it.
+    ctx, semantic, _ = _setup(make_ctx)
+    _verify_uncaptioned_obj_3(ctx)
+    ctx.eye_height_m = semantic.graph.object("obj_3").centroid[2]
+    leaf = ConfirmTarget(ctx, UMBRELLA, verifier, confirm=ConfirmParams(caption_wait_s=0.5))
+    assert _run(leaf, ctx, 3) == [Status.RUNNING, Status.RUNNING, Status.FAILURE]
