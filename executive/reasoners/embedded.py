@@ -113,6 +113,10 @@ class EmbeddedReasonerParams:
             ``quoted_context_margin`` above every cue-evoked context's own similarity, comes first
             among the active contexts (the instruction all but quotes one of its phrases).
         quoted_context_margin: see ``quoted_context_threshold``.
+        cue_sense_floor: a cue-evoked context whose phrases are all less similar than this to the
+            instruction, while another context reaches ``cue_sense_rival``, is the cue word in another
+            sense ("the toddler's nose keeps *running*" is no run) and stays inactive.
+        cue_sense_rival: see ``cue_sense_floor``.
     """
 
     context_threshold: float = 0.55
@@ -140,6 +144,8 @@ class EmbeddedReasonerParams:
     context_word_weight: float = 0.5
     quoted_context_threshold: float = 0.65
     quoted_context_margin: float = 0.20
+    cue_sense_floor: float = 0.25
+    cue_sense_rival: float = 0.45
 
 
 @dataclass(frozen=True)
@@ -396,7 +402,8 @@ class EmbeddedReasoner:
     def ground(self, instruction: str) -> Grounding:
         """Targets, room hints and the trace for ``instruction`` (the decomposition without memory)."""
         parsed = self.parser.parse(instruction)
-        clauses = list(parsed.clauses)
+        # Idioms are spelled out for the embedding only ("under the weather" -> "feeling ill").
+        clauses = [plain_words(clause) for clause in parsed.clauses]
         unknown = [item.head for item in parsed.items if not item.indefinite and item.name is None]
         purpose = next((item.purpose for item in parsed.items if item.indefinite and item.purpose), "")
         purpose = purpose or (parsed.purposes[0] if parsed.purposes else "")
@@ -673,8 +680,15 @@ class EmbeddedReasoner:
     ) -> list[ContextMatch]:
         """Contexts the instruction evokes: by a cue word, or by similarity that the objects agree with."""
         params = self.params
-        active = [match for match in matches if match.cue]
         by_similarity = [match for match in matches if not match.cue]
+        rival = max((match.score for match in by_similarity), default=-1.0)
+        # A cue word in another sense: the instruction is like nothing the context describes, and
+        # another context describes it well ("the toddler's nose keeps running" is no run).
+        active = [
+            match
+            for match in matches
+            if match.cue and (match.score >= params.cue_sense_floor or rival < params.cue_sense_rival)
+        ]
         if any(item.wear for item in parsed.items):
             # "make Rob look presentable": only contexts with something to wear compete, so a
             # dinner table laid for the boss is no runner-up to the formal event.
@@ -709,7 +723,7 @@ class EmbeddedReasoner:
                 or object_score >= best_name - params.agreement_margin
             ):
                 active.append(match)
-        return _quoted_first(active, params)
+        return _quoted_first(_without_modified_cues(active, list(parsed.tokens)), params)
 
     def _is_event(self, item: ItemRequest) -> bool:
         """An unknown head that names a situation, not an object ("a formal gala", "smoke coming")."""
@@ -984,8 +998,11 @@ class EmbeddedReasoner:
         scores = name_scores.copy()
         scores[self._people] = -1.0
         heads = {name.split()[-1] for name in parsed.incidental}
+        mentioned = [f" {name} " for name in parsed.incidental]
         for index, name in enumerate(self.knowledge.vocabulary.names):
-            if name in parsed.incidental or name.split()[-1] in heads:
+            # A name spelled inside a mentioned object's name is that mention ("bus" in "bus stop").
+            inside = any(f" {name} " in other for other in mentioned)
+            if inside or name.split()[-1] in heads:
                 scores[index] = -1.0
         return scores
 
@@ -1226,6 +1243,26 @@ def _object_referent(
 def _replace_pronouns(text: str, referent: str) -> str:
     """``text`` with each "it"/"them" replaced by "the ``referent``" ("put it out" -> "put the fire out")."""
     return " ".join(f"the {referent}" if word in _SITUATION_PRONOUNS else word for word in text.split())
+
+
+def _without_modified_cues(active: list[ContextMatch], words: list[str]) -> list[ContextMatch]:
+    """``active`` without the contexts evoked by a generic head noun whose modifier is another
+    context's cue: a "*tea* party" or a "*pool* party" is the modifier's occasion, not a birthday
+    party (the head's context), and a "*black-tie* party" is the black-tie event."""
+    ends = set()
+    for match in active:
+        if match.cue:
+            start = _last_position(match.cue.split(), words)
+            if start is not None:
+                ends.add(start + len(match.cue.split()))
+    kept = []
+    for match in active:
+        cue = match.cue.split() if match.cue else []
+        start = _last_position(cue, words) if len(cue) == 1 else None
+        if start is not None and start in ends:
+            continue  # the word before the cue ends another context's cue
+        kept.append(match)
+    return kept
 
 
 def _find_words(needle: list[str], words: list[str]) -> int | None:

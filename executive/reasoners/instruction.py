@@ -25,6 +25,10 @@ from executive.reasoners.text import parse_count
 
 _WORD = re.compile(r"[A-Za-z0-9]+(?:['\-][A-Za-z0-9]+)*|,")
 _CLAUSE_BREAK = re.compile(r"([.!?;:\n]+)")
+# A lack is a request: "her desk has *nothing to write with*" asks for something to write with.
+_LACK = re.compile(
+    r"\b(?:(?:there's|there is|there was|has|have|had|got|with) )?nothing (?:else )?to\b", re.IGNORECASE
+)
 
 # (tokens, strictness): 0 anywhere; 1 not after a determiner ("the need"); 2 only where an
 # imperative can start ("weather report indicates" is no request).
@@ -108,6 +112,8 @@ _TRIGGERS: tuple[tuple[tuple[str, ...], int], ...] = tuple(
         ("prepare", 2),
         ("pack", 2),
         ("pick", 2),
+        ("put", 2),
+        ("place", 2),
         ("count", 2),
         ("set out", 2),
         ("lay out", 2),
@@ -151,6 +157,22 @@ _IMPERATIVE_START = frozenset(
     {"", ",", "and", "then", "please", "to", "also", "you", "can", "could", "will", "so", "now", "first",
      "just", "quickly", "kindly"}
 )  # fmt: skip
+
+_MOTIONS = frozenset(
+    tuple(phrase.split()) for phrase in ("go to", "head to", "walk to", "move to", "drive to", "navigate to")
+)
+"""Request triggers that send the robot somewhere; after "I have to" they say where the speaker goes."""
+_PLAN_MODALS = frozenset({"have", "has", "need", "needs", "got", "going", "want", "wants", "ought", "plan"})
+_SPEAKERS = frozenset({"i", "we", "he", "she", "they", "i've", "we've", "i'm", "we're", "still", "also"})
+
+
+def _own_plan(tokens: list[str], index: int) -> bool:
+    """True when the words before ``index`` are a subject's plan ("I have to", "we need to",
+    "she's going to"), so a motion verb at ``index`` says where that person goes."""
+    if index < 3 or tokens[index - 1] != "to" or tokens[index - 2] not in _PLAN_MODALS:
+        return False
+    return tokens[index - 3] in _SPEAKERS or tokens[index - 3].endswith("'s")
+
 
 DETERMINERS = frozenset(
     {
@@ -380,7 +402,7 @@ class InstructionParser:
         Raises:
             ValueError: the instruction has no words.
         """
-        clauses, elaborations, questions = _clauses(instruction)
+        clauses, elaborations, questions = _clauses(_LACK.sub("find something to", instruction))
         if not clauses or not any(_WORD.search(clause) for clause in clauses):
             raise ValueError("empty instruction")
         all_tokens: list[str] = []
@@ -553,6 +575,8 @@ class InstructionParser:
                 continue  # "the need", "I need to measure" (a purpose, not an object)
             if strictness == 2 and previous not in _IMPERATIVE_START:
                 continue
+            if phrase in _MOTIONS and _own_plan(tokens, index):
+                continue  # "I have to walk to the bus stop": where the speaker goes, not a request
             return len(phrase)
         where = _where_request(tokens, index)
         if where:

@@ -2408,6 +2408,94 @@ contexts:
     objects:
       - {name: costume, is_a: [outfit, clothes, disguise], wear: true}
 
+  # --- more social occasions (round 5): visiting, condolences, care, work milestones, ceremonies
+  - name: visiting as a guest
+    cues: [hostess gift, host gift, for the hosts, for our hosts]
+    phrases:
+      - "we are invited to someone's home and should bring a small present for the hosts"
+      - "visiting friends for dinner and not wanting to turn up without anything"
+      - "bringing a little something when going round to someone's house"
+    objects:
+      - {name: flowers, is_a: [flower]}
+      - {name: wine bottle, is_a: [wine, bottle], default: false}
+      - {name: chocolate, is_a: [chocolates, sweets], default: false}
+
+  - name: condolences
+    cues: [condolences, condolence, sympathies, passed away, lost his wife, lost her husband, lost their father, lost their mother]
+    phrases:
+      - "a friend's mother passed away and I want to express my sympathy"
+      - "send a message of support to a family that is grieving"
+      - "somebody close to her died and I want to show I care"
+    objects:
+      - {name: flowers, is_a: [flower]}
+
+  - name: caring for an elderly relative
+    cues: [elderly relative, elderly parent, elderly mother, elderly father, elderly grandmother, elderly grandfather]
+    phrases:
+      - "looking after an old relative who lives with us"
+      - "make grandad comfortable in his armchair in the evening"
+      - "an older person who gets chilly sitting still"
+    objects:
+      - {name: blanket, is_a: [blanket, throw]}
+      - {name: slippers, is_a: [shoes, footwear], wear: true, default: false}
+      - {name: reading glasses, is_a: [glasses, spectacles], default: false}
+      - {name: cushion, is_a: [pillow, cushion], default: false}
+
+  - name: new colleague
+    cues: [new colleague, new starter, new hire, new employee, first day at work, first day at the office, onboarding]
+    phrases:
+      - "a new member of the team starts on monday and needs a desk set up"
+      - "get a workspace ready for someone joining the company"
+    objects:
+      - {name: pen, is_a: [pen]}
+      - {name: notebook, is_a: [notebook, pad]}
+      - {name: name tag, is_a: [badge, tag], default: false}
+
+  - name: leaving do
+    cues: [leaving do, farewell party, retirement party, retiring, retirement, last day at work, last day at the office, going-away party, leaving party]
+    phrases:
+      - "a colleague is leaving the company and we are saying goodbye"
+      - "celebrate a coworker who is retiring after many years"
+    objects:
+      - {name: gift, is_a: [present]}
+
+  - name: engagement
+    cues: [propose to her, propose to him, marriage proposal, pop the question, popping the question, getting engaged, got engaged, engagement party]
+    phrases:
+      - "I am going to ask my partner to marry me tonight"
+      - "planning to propose at dinner"
+    objects:
+      - {name: ring, is_a: [ring, engagement ring]}
+      - {name: flowers, is_a: [flower], default: false}
+      - {name: champagne, is_a: [bubbly, sparkling wine], default: false}
+
+  - name: christening
+    cues: [christening, baptism, baptised, baptized, naming ceremony, bar mitzvah, bat mitzvah, first communion]
+    phrases:
+      - "the baby is being baptised at church on sunday"
+      - "a religious ceremony for a child of the family"
+    objects:
+      - {name: gift, is_a: [present]}
+      - {name: suit, is_a: [jacket, outfit, clothes], attributes: [formal], wear: true, default: false}
+
+  - name: parents' day
+    cues: [mother's day, mothers day, mothers' day, father's day, fathers day, fathers' day]
+    phrases:
+      - "it is a day to celebrate mum and show her we love her"
+      - "doing something nice for dad on his special day"
+    objects:
+      - {name: gift, is_a: [present]}
+      - {name: flowers, is_a: [flower], default: false}
+
+  - name: making amends
+    cues: [make it up to her, make it up to him, make it up to them, say sorry, apologise to, apologize to]
+    phrases:
+      - "I forgot our plans and want to say sorry to my partner"
+      - "show someone I regret upsetting them"
+    objects:
+      - {name: flowers, is_a: [flower]}
+      - {name: chocolate, is_a: [chocolates, sweets], default: false}
+
   # --- emergencies and safety
   - name: flooding
     cues: [rising water, flood barrier, water coming in, water is coming in, flood water, floodwater]

@@ -166,6 +166,32 @@ _IDIOMS: tuple[tuple[re.Pattern[str], str], ...] = tuple(
         (r"\beas(?:y|ier|ily) for ((?:[a-z']+ )?[a-z']+) to (?:see|spot|notice)\b", r"highly visible to \1"),
         (r"\beas(?:y|ier|ily) to (?:see|spot|notice)\b", "highly visible"),
         (r"\b(?:stand out|be seen) (?:to|by) ", "be highly visible to "),
+        # Everyday idioms of a state or a need, spelled out so MiniLM reads the need, not the words.
+        (r"\bunder the weather\b", "feeling ill"),
+        (r"\bfeeling (?:blue|down|low)\b", "feeling sad"),
+        (r"\b(?:dead tired|worn out|knackered|exhausted)\b", "very tired"),
+        (r"\b(?:parched|dying of thirst|gasping for a drink)\b", "very thirsty"),
+        (r"\b(?:starving|famished|peckish)\b", "hungry"),
+        (r"\b(?:soaked to the skin|drenched|sopping wet)\b", "soaking wet"),
+        (
+            r"\b(it's|it is|started|start|still|keeps) (?:pouring|bucketing)(?: down)?\b",
+            r"\1 raining heavily",
+        ),
+        (r"\braining cats and dogs\b|\bcoming down in buckets\b", "raining heavily"),
+        (r"\bpitch[- ](?:black|dark)\b", "completely dark"),
+        (r"\bfeels? the cold\b", "feels cold and needs warmth"),
+        (
+            r"\b(?:nose keeps running|nose is running|running nose|runny nose|sniffles|sniffly)\b",
+            "a runny nose that needs wiping",
+        ),
+        (r"\b(?:can't|cannot|can barely|barely|hardly) make out\b", "can hardly read"),
+        (r"\b(?:creased|crumpled|crinkled)\b", "wrinkled"),
+        (r"\bempty[- ]handed\b", "without a gift"),
+        (r"\b(?:tie the knot|tying the knot|getting hitched)\b", "getting married"),
+        (r"\bpay (?:my |our |his |her |their )?(?:last )?respects\b", "attend the funeral"),
+        (r"\bhit the (?:hay|sack)\b", "go to bed"),
+        (r"\b(?:out of juice|about to die|nearly dead|almost dead)\b", "running out of battery"),
+        (r"\bcatch (?:some )?(?:sun|rays)\b", "sunbathe"),
     )
 )
 

@@ -44,7 +44,7 @@ def test_the_sets_are_big_enough_and_well_formed() -> None:
     assert not {case.instruction for case in seen} & {case.instruction for case in unseen}
 
 
-@pytest.mark.parametrize("name", ["dev2", "dev3", "blind2"])
+@pytest.mark.parametrize("name", ["dev2", "dev3", "dev4", "blind2"])
 def test_the_later_sets_load_and_name_vocabulary_objects(name: str) -> None:
     cases = load_cases(SETS[name])
     assert len(cases) >= 30

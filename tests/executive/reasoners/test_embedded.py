@@ -18,9 +18,11 @@ from executive.reasoners.embedded import (
     _cue_present,
     _object_referent,
     _quoted_first,
+    _without_modified_cues,
 )
 from executive.reasoners.knowledge import Context, ContextObject, default_knowledge
 from executive.reasoners.protocol import Candidate, Reasoner, ReasonerError
+from executive.reasoners.text import tokenize
 from skills.embeddings import shared_embedder
 
 EMPTY = MemorySummary()
@@ -675,3 +677,67 @@ def test_how_someone_should_look_asks_for_clothes(reasoner: EmbeddedReasoner) ->
     assert item.indefinite and item.wear
     plan = reasoner.decompose("The boss is coming over for a fancy dinner, make Rob look presentable.", EMPTY)
     assert "suit" in _names(plan) and "plate" not in _names(plan)
+
+
+def test_a_cue_word_in_another_sense_evokes_no_context(reasoner: EmbeddedReasoner) -> None:
+    """"Running" is a cue of the running context, but a runny nose is like nothing it describes
+    while another context (a child's cold) is close: the cue is the word in another sense."""
+    instruction = "The toddler's nose keeps running."
+    assert not {"running shoes", "water bottle"} & _names(reasoner.decompose(instruction, EMPTY))
+    literal = EmbeddedReasoner(
+        embedder=reasoner.embedder, params=EmbeddedReasonerParams(cue_sense_floor=-1.0)
+    )
+    assert "running shoes" in _names(literal.decompose(instruction, EMPTY))
+    # The cue still fires in its own sense.
+    assert "running shoes" in _names(reasoner.decompose("I'm going running in the park.", EMPTY))
+
+
+def test_a_name_inside_a_mentioned_object_is_that_mention(reasoner: EmbeddedReasoner) -> None:
+    parsed = reasoner.parser.parse("I have to walk to the bus stop.")
+    assert "bus stop" in parsed.incidental
+    names = reasoner.knowledge.vocabulary.names
+    scores = reasoner._without_incidental(np.zeros(len(names)), parsed)
+    assert scores[names.index("bus")] == -1.0 and scores[names.index("bus stop")] == -1.0
+    assert scores[names.index("umbrella")] == 0.0
+
+
+def test_an_idiom_reaches_the_embedding_and_the_speakers_walk_is_no_target(
+    reasoner: EmbeddedReasoner,
+) -> None:
+    """"Pouring" is spelled out as heavy rain for the context match, the bus stop the speaker must
+    walk to is no target, and "bus" (a word of that mention) does not outrank the rain objects."""
+    plan = reasoner.decompose("It's started pouring and I have to walk to the bus stop.", EMPTY)
+    assert _names(plan) == {"umbrella"}
+
+
+@pytest.mark.parametrize(
+    ("instruction", "expected"),
+    [
+        ("Her grandmother passed away last night; I'd like to send my condolences.", {"flowers"}),
+        ("My brother is going to pop the question at dinner tonight.", {"ring"}),
+        ("My elderly father gets chilly in his armchair in the evenings.", {"blanket"}),
+        ("We're going round to friends for dinner and need something for the hosts.", {"flowers"}),
+    ],
+)
+def test_round_five_social_occasions(reasoner: EmbeddedReasoner, instruction: str, expected: set[str]) -> None:
+    assert _names(reasoner.decompose(instruction, EMPTY)) == expected
+
+
+def test_a_generic_occasion_noun_yields_to_its_modifiers_context() -> None:
+    """"tea party": "party" (a birthday party's cue) is modified by "tea" (tea time's cue)."""
+    birthday = ContextMatch(_context("birthday party", ("party",)), 0.62, "party")
+    tea = ContextMatch(_context("tea time", ("tea",)), 0.46, "tea")
+    words = tokenize("the children want to throw a tea party for their dolls")
+    assert _without_modified_cues([birthday, tea], words) == [tea]
+    # A cue that nothing modifies stays: "tea" after the "party" is no modifier of it.
+    assert _without_modified_cues([birthday, tea], tokenize("a party with tea")) == [birthday, tea]
+
+
+def test_a_tea_party_is_no_birthday(reasoner: EmbeddedReasoner) -> None:
+    plan = reasoner.decompose("The children want to throw a tea party for their dolls this afternoon.", EMPTY)
+    assert "teacup" in _names(plan) and not {"birthday cake", "balloon"} & _names(plan)
+
+
+def test_a_lack_is_served_by_the_context_object_that_fills_it(reasoner: EmbeddedReasoner) -> None:
+    plan = reasoner.decompose("I want to hang this picture but there's nothing to knock the nail in with.", EMPTY)
+    assert _names(plan) == {"hammer"}  # not the whole picture-hanging kit

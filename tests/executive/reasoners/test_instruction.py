@@ -457,3 +457,46 @@ def test_room_spans_are_rooms_read_as_places(parser: InstructionParser) -> None:
     assert parser.room_spans(tokens, []) == [(5, 6, "office")]
     parsed = parser.parse("Get the laundry basket from the garage.")
     assert [name for _, _, name in parser.room_spans(parsed.tokens, parsed.mentions)] == ["garage"]
+
+
+def test_put_and_place_are_requests_where_an_imperative_starts(parser: InstructionParser) -> None:
+    parsed = parser.parse("Put the shampoo, a towel and the rubber duck by the bathtub.")
+    assert [item.name for item in parsed.items] == ["shampoo", "towel", "rubber duck"]
+    assert "bathtub" in parsed.incidental
+    assert [item.name for item in parser.parse("Place the red mug on the table.").items] == ["mug"]
+
+
+@pytest.mark.parametrize(
+    "instruction",
+    [
+        "It's raining and I have to walk to the bus stop.",
+        "We need to drive to the station early.",
+        "She's going to head to the office after lunch.",
+    ],
+)
+def test_where_the_speaker_must_go_is_no_request(parser: InstructionParser, instruction: str) -> None:
+    parsed = parser.parse(instruction)
+    assert not [item for item in parsed.items if not item.indefinite]
+
+
+def test_a_motion_request_to_the_robot_is_still_one(parser: InstructionParser) -> None:
+    assert [item.name for item in parser.parse("Walk to the bus stop.").items] == ["bus stop"]
+    kettle = parser.parse("I need you to go to the kitchen and find the kettle.")
+    assert [item.name for item in kettle.items] == ["kettle"] and kettle.room_hint == "kitchen"
+
+
+@pytest.mark.parametrize(
+    ("instruction", "purpose"),
+    [
+        (
+            "I want to hang this picture but there's nothing to knock the nail in with.",
+            "to knock the nail in with",
+        ),
+        ("Her desk has nothing to write with.", "to write with"),
+    ],
+)
+def test_a_lack_asks_for_something_that_fills_it(
+    parser: InstructionParser, instruction: str, purpose: str
+) -> None:
+    (item,) = parser.parse(instruction).items
+    assert item.indefinite and item.single and item.purpose == purpose

@@ -392,6 +392,24 @@ def test_round_four_context_defaults(kb: KnowledgeBase, context: str, objects: s
     assert {obj.name for obj in kb.context(context).defaults} == objects
 
 
+@pytest.mark.parametrize(
+    ("context", "objects"),
+    [
+        ("visiting as a guest", {"flowers"}),
+        ("condolences", {"flowers"}),
+        ("caring for an elderly relative", {"blanket"}),
+        ("new colleague", {"pen", "notebook"}),
+        ("leaving do", {"gift"}),
+        ("engagement", {"ring"}),
+        ("christening", {"gift"}),
+        ("parents' day", {"gift"}),
+        ("making amends", {"flowers"}),
+    ],
+)
+def test_round_five_social_context_defaults(kb: KnowledgeBase, context: str, objects: set[str]) -> None:
+    assert {obj.name for obj in kb.context(context).defaults} == objects
+
+
 def test_social_occasions_refine_generic_clothing(kb: KnowledgeBase) -> None:
     suit = next(obj for obj in kb.context("funeral").objects if obj.name == "suit")
     assert {"jacket", "outfit", "clothes"} <= set(suit.is_a)

@@ -120,6 +120,15 @@ def test_a_dozen_is_a_count() -> None:
         ("a jacket that is easier to spot at night", "a jacket that is highly visible at night"),
         ("so she can be seen by cyclists", "so she can be highly visible to cyclists"),
         ("something to see the stars with", "something to see the stars with"),
+        ("grandpa is a bit under the weather", "grandpa is a bit feeling ill"),
+        ("it's pouring and i have to go out", "it's raining heavily and i have to go out"),
+        ("the toddler's nose keeps running", "the toddler's a runny nose that needs wiping"),
+        ("i don't want to arrive empty-handed", "i don't want to arrive without a gift"),
+        ("the hall is pitch black", "the hall is completely dark"),
+        ("i can barely make out the small print", "i can hardly read the small print"),
+        ("my shirt is all creased", "my shirt is all wrinkled"),
+        ("they are going to tie the knot", "they are going to getting married"),
+        ("keep running until the timer beeps", "keep running until the timer beeps"),
     ],
 )
 def test_plain_words_spells_out_idioms(text: str, plain: str) -> None:
