@@ -370,8 +370,7 @@ class VisibilityGraphPlanner:
         if labels[ep.goal_cell] == want:
             return ep
         rc = self.costmap.to_grid(np.asarray(goal_xy, dtype=np.float64).reshape(2))
-        radius = self.params.goal_snap_radius_m / self.costmap.resolution
-        cell = nearest_cell(lambda rows, cols: labels[rows, cols] == want, labels.shape, rc, radius)
+        cell = self._nearest_in_component(labels, want, rc, self.params.goal_snap_radius_m)
         if cell is None:
             return ep
         return dataclasses.replace(ep, goal=np.array([cell[0] + 0.5, cell[1] + 0.5]), goal_cell=cell)
@@ -387,14 +386,20 @@ class VisibilityGraphPlanner:
         at least two robot radii wide, more than the snap radius, so the escape never crosses
         one. None when no such cell is within the radius.
         """
-        want = labels[ep.goal_cell]
-        radius = self.params.start_snap_radius_m / self.costmap.resolution
-        cell = nearest_cell(lambda rows, cols: labels[rows, cols] == want, labels.shape, ep.start, radius)
+        radius_m = self.params.start_snap_radius_m
+        cell = self._nearest_in_component(labels, labels[ep.goal_cell], ep.start, radius_m)
         if cell is None:
             return None
         return dataclasses.replace(
             ep, start=np.array([cell[0] + 0.5, cell[1] + 0.5]), start_cell=cell, start_snapped=True
         )
+
+    def _nearest_in_component(
+        self, labels: npt.NDArray[np.int32], want: int, rc: FloatArray, radius_m: float
+    ) -> tuple[int, int] | None:
+        """The cell of component ``want`` nearest grid point ``rc`` within ``radius_m`` metres."""
+        radius = radius_m / self.costmap.resolution
+        return nearest_cell(lambda rows, cols: labels[rows, cols] == want, labels.shape, rc, radius)
 
     def _is_escape(self, a: FloatArray, b: FloatArray, attempt: bool) -> bool:
         """Whether the grid segment ``a -> b`` is a path's escape from a snapped start.
