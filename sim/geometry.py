@@ -95,6 +95,26 @@ def rotated_extent(sx: float, sy: float, yaw: float) -> tuple[float, float]:
     return (0.5 * (sx * c + sy * s), 0.5 * (sx * s + sy * c))
 
 
+def distance_to_footprint(
+    x: float | npt.NDArray[np.float64],
+    y: float | npt.NDArray[np.float64],
+    centre: tuple[float, float],
+    size_xy: tuple[float, float],
+    yaw: float,
+) -> npt.NDArray[np.float64]:
+    """Distance, metres, from map-frame points ``(x, y)`` to a ``size_xy`` rectangle (metres)
+    centred at ``centre`` and rotated by ``yaw`` radians (CCW from +x); 0 inside it.
+
+    ``x`` and ``y`` may be arrays of the same shape (the result has that shape) or floats.
+    """
+    dx = np.asarray(x, dtype=np.float64) - centre[0]
+    dy = np.asarray(y, dtype=np.float64) - centre[1]
+    c, s = math.cos(yaw), math.sin(yaw)
+    along = np.abs(c * dx + s * dy) - 0.5 * size_xy[0]  # in the rectangle's own frame
+    across = np.abs(-s * dx + c * dy) - 0.5 * size_xy[1]
+    return np.asarray(np.hypot(np.maximum(along, 0.0), np.maximum(across, 0.0)), dtype=np.float64)
+
+
 def grid_shape(bounds: Box, resolution: float) -> tuple[int, int]:
     """``(rows, cols)`` of the smallest grid at ``resolution`` metres that covers ``bounds``."""
     _check_resolution(resolution)

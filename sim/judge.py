@@ -2,7 +2,9 @@
 
 Ground truth only (the agent never sees any of it). A report *counts* for a target when the robot
 centre is within the episode's success radius of an object matching the target (its id, or its
-label) and that object is in line of sight from the robot on the ground-truth raster (walls and
+label) - of the object's footprint, its nearest point, as object-goal benchmarks measure (a 2 m
+fishing rod is reached from beside either end, not only from its middle) - and that object is in
+line of sight from the robot on the ground-truth raster (walls and
 furniture block sight; the object's own footprint and the furniture it stands on do not). A report
 that counts for no still-unfound target is a false report. An episode succeeds when every target
 is reported before the time limit with no false report (DESIGN.md).
@@ -25,7 +27,14 @@ from scipy import sparse
 from scipy.sparse import csgraph
 
 from executive.episode import FailureCause, max_time_usage_ratio, success_weighted_path_length
-from sim.geometry import GeometryError, cell_of, rasterize_obstacles, reachable_free, rotated_extent
+from sim.geometry import (
+    GeometryError,
+    cell_of,
+    distance_to_footprint,
+    rasterize_obstacles,
+    reachable_free,
+    rotated_extent,
+)
 from sim.scenes import Box, Scene, SceneObject
 from sim.tasks import EpisodeSpec, normalize_name, objects_matching
 
@@ -220,7 +229,7 @@ def _match_report(
         for obj in objects_matching(scene, target):
             if obj.id in used:
                 continue
-            distance = math.hypot(obj.position[0] - x, obj.position[1] - y)
+            distance = float(distance_to_footprint(x, y, obj.position, (obj.size[0], obj.size[1]), obj.yaw))
             if distance > spec.success_radius_m + _EPS or not sight.in_sight(x, y, obj):
                 continue
             named = words in (normalize_name(target), normalize_name(obj.label), normalize_name(obj.id))
@@ -393,12 +402,12 @@ def _reach_graph(scene: Scene, resolution_m: float, robot_radius_m: float) -> _R
 def target_cell(
     graph: _ReachGraph, obj: SceneObject, success_radius_m: float, sight: SightRaster
 ) -> tuple[int, int] | None:
-    """The reachable cell that stands for reaching ``obj``: the nearest one (cell centre to object
-    centre) within the success radius from which the object is in sight; ``None`` if there is none,
-    i.e. the object cannot be reported from anywhere the robot can go."""
+    """The reachable cell that stands for reaching ``obj``: the one nearest the object's centre
+    among those within the success radius of its footprint from which it is in sight; ``None`` if
+    there is none, i.e. the object cannot be reported from anywhere the robot can go."""
     px, py = obj.position
     res = graph.resolution
-    span = math.ceil(success_radius_m / res) + 1
+    span = math.ceil((success_radius_m + 0.5 * math.hypot(obj.size[0], obj.size[1])) / res) + 1
     r0, c0 = cell_of(px, py, graph.origin, res)
     h, w = graph.mask.shape
     rows = np.arange(max(r0 - span, 0), min(r0 + span + 1, h))
@@ -409,7 +418,8 @@ def target_cell(
     xs = graph.origin[0] + (cc + 0.5) * res
     ys = graph.origin[1] + (rr + 0.5) * res
     dist = np.hypot(xs - px, ys - py)
-    near = graph.mask[rr, cc] & (dist <= success_radius_m)
+    reach = distance_to_footprint(xs, ys, obj.position, (obj.size[0], obj.size[1]), obj.yaw)
+    near = graph.mask[rr, cc] & (reach <= success_radius_m)
     for k in np.argsort(dist[near], kind="stable"):
         if sight.in_sight(float(xs[near][k]), float(ys[near][k]), obj):
             return int(rr[near][k]), int(cc[near][k])

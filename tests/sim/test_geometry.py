@@ -12,6 +12,7 @@ from hypothesis import strategies as st
 from sim.geometry import (
     GeometryError,
     cell_of,
+    distance_to_footprint,
     distance_to_mask,
     grid_shape,
     inflate,
@@ -248,3 +249,13 @@ def test_object_view_distance_of_a_mug_on_a_table() -> None:
     # from the table cells: row >= 18 above it, row <= 1 below, col <= 21 left; (18, 30) is nearest.
     (distance,) = object_view_distances(scene, 0.1, 0.3).values()
     assert distance == pytest.approx(0.8, abs=1e-9)
+
+
+def test_distance_to_footprint_of_a_rotated_rectangle() -> None:
+    # A 2 m x 0.2 m rectangle at (1, 1) turned 90 degrees spans y 0..2 and x 0.9..1.1.
+    quarter = math.pi / 2
+    assert float(distance_to_footprint(1.0, 1.5, (1.0, 1.0), (2.0, 0.2), quarter)) == 0.0  # inside
+    assert float(distance_to_footprint(1.0, 3.0, (1.0, 1.0), (2.0, 0.2), quarter)) == pytest.approx(1.0)
+    assert float(distance_to_footprint(2.1, 1.0, (1.0, 1.0), (2.0, 0.2), quarter)) == pytest.approx(1.0)
+    corner = distance_to_footprint(np.array([2.1]), np.array([3.0]), (1.0, 1.0), (2.0, 0.2), quarter)
+    assert corner.shape == (1,) and corner[0] == pytest.approx(math.hypot(1.0, 1.0))

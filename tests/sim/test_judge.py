@@ -104,9 +104,26 @@ def test_label_target_accepts_any_instance(room: Scene) -> None:
     assert verdict.matched == {"ball": "ball_2"}
 
 
-def test_success_radius_is_inclusive(room: Scene) -> None:
-    assert judge(room, spec("ball_1"), [at(2.5, 1.0)]).success  # exactly 1.5 m
-    assert not judge(room, spec("ball_1"), [at(2.49, 1.0)]).success  # 1.51 m
+def test_success_radius_is_inclusive_and_measured_to_the_footprint(room: Scene) -> None:
+    # ball_1 is a 0.2 m cube at (4.0, 1.0): its west face is at x = 3.9.
+    assert judge(room, spec("ball_1"), [at(2.4, 1.0)]).success  # exactly 1.5 m from the face
+    assert not judge(room, spec("ball_1"), [at(2.39, 1.0)]).success  # 1.51 m
+
+
+def test_a_long_object_is_reached_from_beside_its_end() -> None:
+    # A 2 m rod turned 90 degrees lies along y from 1.0 to 3.0 at x = 7.0; from (7.0, 4.3) its
+    # centre is 2.3 m away but its north end 1.3 m: the report counts.
+    doc = {**ROOM, "objects": [{"id": "rod_1", "label": "rod", "position": [7.0, 2.0], "size": [2.0, 0.05, 0.05],
+                                "yaw": math.pi / 2, "color": "black"}]}
+    scene = scene_from_dict(doc, source="rod_room.yaml")
+    assert judge(scene, spec("rod"), [at(7.0, 4.3)]).success
+    assert not judge(scene, spec("rod"), [at(7.0, 4.6)]).success  # 1.6 m from the end
+    # The SPL reference stop is the qualifying cell nearest the centre: never farther than for a
+    # small box at the rod's centre (the cell nearest the rod's footprint would hug its side).
+    box = {**doc, "objects": [obj("rod_1", 7.0, 2.0, 0.05)]}
+    to_rod = shortest_tour_m(scene, ("rod_1",), 1.5)
+    to_box = shortest_tour_m(scene_from_dict(box, source="box_room.yaml"), ("rod_1",), 1.5)
+    assert to_rod is not None and to_box is not None and to_rod <= to_box + 1e-9
 
 
 def test_furniture_blocks_sight_but_not_the_furniture_an_object_stands_on(room: Scene) -> None:
