@@ -51,12 +51,18 @@ class InstanceParams:
 
     Attributes:
         tau_det: detection threshold; a candidate is kept only when its confidence is larger,
-            unitless in ``[0, 1]``.
+            unitless in ``[0, 1]``. It must sit below what a glimpse of the true target scores
+            from afar, or IBTP never fires where it matters (paper 3.2.2: a glimpse of what
+            *might* be the target draws the robot closer): beyond 5 m the simulated detector
+            sees only an object's shape category, and the exact target then scores at most
+            ``sigmoid(10 (0.76 - 0.78)) * exp(-d / 30 m)`` = 0.38 at 5 m, 0.32 at 10 m and 0.30 at
+            12 m (noise free, on axis, a large mask; docs/perception.md). 0.3 admits those
+            glimpses to about 12 m; 0.4 admitted none beyond 5 m.
         voxel_m: side of the voxel-grid filter cells and radius of the merge/suppression
             neighbourhood, metres.
     """
 
-    tau_det: float = 0.4
+    tau_det: float = 0.3
     voxel_m: float = 0.5
 
     def __post_init__(self) -> None:

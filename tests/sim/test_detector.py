@@ -27,6 +27,7 @@ from sim.detector import (
 from sim.detector_plot import SPOT_INTRINSICS, FacePlacement, pair_curves, render_faces
 from sim.scenes import SceneObject, css_color, load_scene
 from skills.embeddings import EmbeddingUnavailable, HashingEmbedder, TextEmbedder, shared_embedder
+from skills.instances import InstanceParams
 from skills.perception import Detection, Detector
 
 
@@ -265,6 +266,18 @@ def test_documented_crossovers_of_the_noise_free_model(minilm: TextEmbedder) -> 
     assert umbrella.crossover_m == pytest.approx(4.7, abs=0.1)
     assert jacket.crossover_m is None  # MiniLM finds the rain jacket the more typical jacket
     assert np.all(jacket.target_mean[:10] > jacket.lookalike_mean[:10] + 0.3)
+
+
+def test_a_far_glimpse_of_the_target_passes_the_instance_threshold(minilm: TextEmbedder) -> None:
+    """skills.instances: the default tau_det sits below a far (category-only) glimpse of the true
+    target, so IBTP draws the robot to it; 12 m is the documented reach."""
+    tau = InstanceParams().tau_det
+    detector = SimulatedDetector(load_scene("apartment_1").objects, minilm, params=QUIET)
+    index = next(k for k, o in enumerate(detector.objects) if o.label == "umbrella")
+    hfov = math.radians(90.0)
+    assert detector.confidence("umbrella", index, 10.0, 0.0, 500, hfov) > tau
+    assert detector.confidence("umbrella", index, 12.0, 0.0, 500, hfov) > tau - 0.01
+    assert detector.confidence("umbrella", index, 15.5, 0.0, 500, hfov) < tau  # past max range: 0
 
 
 def test_prompts_map_to_their_shape_category(minilm: TextEmbedder) -> None:
