@@ -232,13 +232,17 @@ COLOURS = frozenset(
         "checkered", "plaid", "floral",
     }
 )  # fmt: skip
-# Overlapping neighbourhoods of hue words: a colour seen under shading reads as a neighbour ("black"
-# as "gray", "red" as "maroon"), so only colours that share no neighbourhood contradict each other.
+# Overlapping neighbourhoods of hue words: a colour seen under shading reads as a neighbour ("red"
+# as "maroon", "navy" as "black"), so only colours that share no neighbourhood contradict each other.
+# Black and gray do contradict: shading scales a colour, and black stays black (the simulated
+# captions undo the shading; a gray laptop read 0.43-0.66 grey, never black), while "a black
+# laptop" among gray and silver ones is exactly what an uncommon description asks to tell apart.
+# "charcoal" (dark gray) bridges the two.
 _COLOUR_NEIGHBOURHOODS: tuple[frozenset[str], ...] = tuple(
     frozenset(group.split())
     for group in (
-        "black gray grey charcoal navy",
-        "gray grey silver white",
+        "black charcoal navy",
+        "gray grey charcoal silver white",
         "white cream ivory beige",
         "beige tan khaki brown cream",
         "brown maroon orange tan",

@@ -269,9 +269,11 @@ def test_verify_scores_the_target_in_the_wrong_colour_low(reasoner: EmbeddedReas
     assert white.scores["obj_5"] <= reasoner.params.wrong_colour_score
     assert "white" in white.reason
     assert reasoner.verify(black, _one(UMBRELLA, "black umbrella")).node_id == "obj_5"
-    # Shading reads black as gray: a neighbouring colour is no contradiction.
+    # Gray is no black (shading scales a colour; black stays black), navy and charcoal may be.
     gray = reasoner.verify(black, _one("gray umbrella (folding), about 0.9 m tall", "black umbrella"))
-    assert gray.node_id == "obj_5"
+    assert gray.node_id is None and "gray" in gray.reason
+    navy = reasoner.verify(black, _one("navy umbrella (folding), about 0.9 m tall", "black umbrella"))
+    assert navy.node_id == "obj_5"
 
 
 def test_verify_rejects_a_look_alike_the_target_must_avoid(reasoner: EmbeddedReasoner) -> None:

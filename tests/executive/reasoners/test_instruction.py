@@ -234,7 +234,9 @@ def test_caption_subject_finds_the_object_a_caption_is_about(
 
 
 def test_colours_agree_with_their_neighbours_only() -> None:
-    assert colours_agree("black", "black") and colours_agree("black", "gray")
+    assert colours_agree("black", "black") and colours_agree("black", "navy")
+    assert not colours_agree("black", "gray") and not colours_agree("black", "silver")
+    assert colours_agree("black", "charcoal") and colours_agree("gray", "charcoal")
     assert colours_agree("red", "maroon") and colours_agree("blue", "navy")
     assert not colours_agree("black", "white")
     assert not colours_agree("red", "green")
