@@ -12,7 +12,7 @@ import os
 import sys
 from pathlib import Path
 
-BENCHMARKS = ("mapping", "frontiers", "scoring", "planner", "executive")
+BENCHMARKS = ("mapping", "frontiers", "scoring", "planner", "executive", "hotpaths")
 
 
 def _available() -> list[str]:

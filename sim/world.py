@@ -19,6 +19,7 @@ import math
 from dataclasses import dataclass
 from types import TracebackType
 
+import numba
 import numpy as np
 import numpy.typing as npt
 import pybullet
@@ -175,12 +176,15 @@ class SimWorld:
             body_top_m: only bodies that start below this height count (a robot of that height
                 passes under a coat on a hook or a table top it cannot hit), metres.
         """
-        if len(self.footprints) == 0:
+        fp = self.footprints
+        if len(fp) == 0:
             return math.inf
-        distances = self.footprints.signed_distance(x, y)
-        if math.isfinite(body_top_m):
-            distances = distances[self.footprints.z_min < body_top_m]
-        return float(distances.min()) if len(distances) else math.inf
+        # The minimum of Footprints.signed_distance over the bodies below body_top_m, in one pass.
+        return float(
+            _nearest_signed_distance(
+                fp.centre, fp.half, fp.cos, fp.sin, fp.z_min, float(x), float(y), float(body_top_m)
+            )
+        )
 
     def disc_collides(self, x: float, y: float, radius: float, body_top_m: float = math.inf) -> bool:
         """Whether a disc of ``radius`` metres at ``(x, y)`` overlaps a footprint below ``body_top_m``."""
@@ -269,6 +273,38 @@ class SimWorld:
         for body, k in self._body_to_object.items():
             lut[body + 1] = k
         return lut
+
+
+@numba.njit(cache=True)
+def _nearest_signed_distance(
+    centre: npt.NDArray[np.float64],
+    half: npt.NDArray[np.float64],
+    cos: npt.NDArray[np.float64],
+    sin: npt.NDArray[np.float64],
+    z_min: npt.NDArray[np.float64],
+    x: float,
+    y: float,
+    body_top_m: float,
+) -> float:  # pragma: no cover - compiled
+    """Smallest signed distance (metres, map frame) from ``(x, y)`` to the rectangles whose bottom
+    ``z_min`` is below ``body_top_m`` (all of them when it is not finite); ``inf`` when none is.
+
+    The same float arithmetic as :meth:`Footprints.signed_distance`, element by element.
+    """
+    every = not math.isfinite(body_top_m)
+    best = math.inf
+    for k in range(centre.shape[0]):
+        if not (every or z_min[k] < body_top_m):
+            continue
+        rx, ry = x - centre[k, 0], y - centre[k, 1]
+        qx = abs(cos[k] * rx + sin[k] * ry) - half[k, 0]
+        qy = abs(-sin[k] * rx + cos[k] * ry) - half[k, 1]
+        outside = np.hypot(max(qx, 0.0), max(qy, 0.0))
+        inside = min(max(qx, qy), 0.0)
+        d = outside + inside
+        if d < best:
+            best = d
+    return best
 
 
 def _footprints(scene: Scene) -> Footprints:

@@ -16,6 +16,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import numba
 import numpy as np
 import numpy.typing as npt
 
@@ -239,30 +240,64 @@ def _arc_lengths(pts: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:
 def _project(
     pts: npt.NDArray[np.float64], cum: npt.NDArray[np.float64], xy: npt.NDArray[np.float64], s_min: float
 ) -> tuple[float, float]:
-    """Arc length of the path point nearest ``xy`` at or beyond arc length ``s_min``, and its distance."""
-    if len(pts) == 1:
-        return 0.0, float(np.hypot(*(pts[0] - xy)))
-    a, b = pts[:-1], pts[1:]
-    seg_len = np.diff(cum)
-    d = b - a
-    t = np.einsum("ij,ij->i", xy - a, d) / seg_len**2
-    t_min = np.clip((s_min - cum[:-1]) / seg_len, 0.0, 1.0)
-    t = np.clip(t, t_min, 1.0)
-    closest = a + t[:, None] * d
-    dist = np.hypot(*(closest - xy).T)
-    dist[cum[1:] < s_min] = np.inf  # segments wholly behind the progress already made
-    i = int(np.argmin(dist))
-    return float(cum[i] + t[i] * seg_len[i]), float(dist[i])
+    """Arc length of the path point nearest ``xy`` at or beyond arc length ``s_min``, and its distance.
+
+    ``pts`` ``(N, 2)`` and ``xy`` are map-frame metres, ``cum`` the arc length at each waypoint.
+    """
+    s, dist = _project_kernel(pts, cum, float(xy[0]), float(xy[1]), float(s_min))
+    return float(s), float(dist)
+
+
+@numba.njit(cache=True)
+def _project_kernel(
+    pts: npt.NDArray[np.float64], cum: npt.NDArray[np.float64], x: float, y: float, s_min: float
+) -> tuple[float, float]:  # pragma: no cover - compiled
+    """:func:`_project` in one pass over the segments (the same float arithmetic, in the same order).
+
+    Per segment ``a -> b``: ``t = ((x - a) . (b - a)) / len**2`` clamped to ``[t_min, 1]``, with
+    ``t_min`` the clamped parameter of arc length ``s_min``; the distance from ``(x, y)`` to
+    ``a + t (b - a)``; segments that end before ``s_min`` are skipped; the first nearest wins.
+    """
+    n = pts.shape[0]
+    if n == 1:
+        return 0.0, np.hypot(pts[0, 0] - x, pts[0, 1] - y)
+    best_i = 0
+    best_d = np.inf
+    best_t = 0.0
+    for i in range(n - 1):
+        seg = cum[i + 1] - cum[i]
+        ax, ay = pts[i, 0], pts[i, 1]
+        dx, dy = pts[i + 1, 0] - ax, pts[i + 1, 1] - ay
+        t = ((x - ax) * dx + (y - ay) * dy) / (seg * seg)
+        t_min = min(max((s_min - cum[i]) / seg, 0.0), 1.0)
+        t = min(max(t, t_min), 1.0)
+        dist = np.inf if cum[i + 1] < s_min else np.hypot((ax + t * dx) - x, (ay + t * dy) - y)
+        if i == 0 or dist < best_d:
+            best_i, best_d, best_t = i, dist, t
+    return cum[best_i] + best_t * (cum[best_i + 1] - cum[best_i]), best_d
 
 
 def _point_at(
     pts: npt.NDArray[np.float64], cum: npt.NDArray[np.float64], s: float
 ) -> npt.NDArray[np.float64]:
+    """The map-frame point ``(x, y)`` metres at arc length ``s`` metres along the path (clamped)."""
     if len(pts) == 1:
         return pts[0]
-    i = int(np.clip(np.searchsorted(cum, s, side="right") - 1, 0, len(pts) - 2))
+    x, y = _point_at_kernel(pts, cum, float(s))
+    return np.array([x, y])
+
+
+@numba.njit(cache=True)
+def _point_at_kernel(
+    pts: npt.NDArray[np.float64], cum: npt.NDArray[np.float64], s: float
+) -> tuple[float, float]:  # pragma: no cover - compiled
+    """:func:`_point_at` for ``N >= 2`` waypoints: the segment holding ``s`` (the last one whose
+    start is at or before ``s``, clamped to the path), then its point at the clamped fraction."""
+    i = int(np.searchsorted(cum, s, side="right")) - 1
+    i = min(max(i, 0), pts.shape[0] - 2)
     frac = (s - cum[i]) / (cum[i + 1] - cum[i])
-    return np.asarray(pts[i] + min(max(frac, 0.0), 1.0) * (pts[i + 1] - pts[i]), dtype=np.float64)
+    f = min(max(frac, 0.0), 1.0)
+    return pts[i, 0] + f * (pts[i + 1, 0] - pts[i, 0]), pts[i, 1] + f * (pts[i + 1, 1] - pts[i, 1])
 
 
 def _wrap(angle: float) -> float:

@@ -29,6 +29,7 @@ from __future__ import annotations
 import logging
 from dataclasses import dataclass
 
+import numba
 import numpy as np
 import numpy.typing as npt
 from scipy.spatial import cKDTree
@@ -187,19 +188,12 @@ class VisibilityGraph:
         it. ``exact`` (per node, or for all) uses the corner's own two sides instead: only they let
         a path into the notch of a single step, where a query's start or goal may sit.
         """
-        corner = self._corner[nodes]
-        d = points - corner
-        scale_d = np.hypot(d[:, 0], d[:, 1])
-        own = np.broadcast_to(np.asarray(exact, dtype=bool), (len(nodes),))[:, None]
-        ea = np.where(own, self._prev[nodes], self._oprev[nodes]) - corner
-        eb = np.where(own, self._next[nodes], self._onext[nodes]) - corner
-        # Sines of the angles between the direction and the two sides (side lengths are > 0).
-        sa = _cross(d, ea) / (scale_d * np.hypot(ea[:, 0], ea[:, 1]) + 1e-12)
-        sb = _cross(d, eb) / (scale_d * np.hypot(eb[:, 0], eb[:, 1]) + 1e-12)
-        through = ((sa > TANGENT_SLACK) & (sb < -TANGENT_SLACK)) | (
-            (sa < -TANGENT_SLACK) & (sb > TANGENT_SLACK)
+        nodes = np.ascontiguousarray(nodes, dtype=np.int64)
+        pts = np.ascontiguousarray(points, dtype=np.float64).reshape(-1, 2)
+        own = np.ascontiguousarray(np.broadcast_to(np.asarray(exact, dtype=bool), (len(nodes),)))
+        ok: npt.NDArray[np.bool_] = _tangent_kernel(
+            self._corner, self._prev, self._next, self._oprev, self._onext, self._tip, nodes, pts, own
         )
-        ok: npt.NDArray[np.bool_] = self._tip[nodes] | ~through
         return ok
 
     def edge_costs(
@@ -316,17 +310,7 @@ class VisibilityGraph:
         # Boxes grown by one cell: a segment touching a cell of the box meets the grown box.
         lo = np.array([[b.r0 - 1.0, b.c0 - 1.0] for b in boxes])
         hi = np.array([[b.r1 + 1.0, b.c1 + 1.0] for b in boxes])
-        pi, pj = self.pos[i], self.pos[j]
-        seg_lo, seg_hi = np.minimum(pi, pj), np.maximum(pi, pj)
-        # Cheap first: segments whose bounding box misses every box's.
-        overlap = np.zeros(len(i), dtype=bool)
-        for k in range(len(boxes)):
-            overlap |= (seg_lo <= hi[k]).all(axis=1) & (seg_hi >= lo[k]).all(axis=1)
-        i, j, pi, pj = i[overlap], j[overlap], pi[overlap], pj[overlap]
-        touch = np.zeros(len(i), dtype=bool)
-        for k in range(len(boxes)):
-            rest = np.flatnonzero(~touch)
-            touch[rest] = _segments_touch_box(pi[rest], pj[rest], lo[k], hi[k])
+        touch = _crossing_kernel(self.pos, i, j, lo, hi)
         return i[touch], j[touch]
 
     def _candidates(self, i: IntArray, j: IntArray) -> tuple[IntArray, IntArray]:
@@ -557,28 +541,74 @@ def _take(found: TileNodes, rows: list[int]) -> TileNodes:
     )
 
 
-def _cross(a: FloatArray, b: FloatArray) -> FloatArray:
-    out: FloatArray = a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]
+@numba.njit(cache=True)
+def _tangent_kernel(
+    corner: FloatArray,
+    prev: FloatArray,
+    nxt: FloatArray,
+    oprev: FloatArray,
+    onext: FloatArray,
+    tip: npt.NDArray[np.bool_],
+    nodes: IntArray,
+    points: FloatArray,
+    own: npt.NDArray[np.bool_],
+) -> npt.NDArray[np.bool_]:  # pragma: no cover - compiled
+    """:meth:`VisibilityGraph.tangent_at` per node (grid coordinates, cells): the sines of the angles
+    from the direction corner -> point to the corner's two sides (its own sides where ``own``, the
+    outline's otherwise), the same float arithmetic as the vectorised form it replaced."""
+    out = np.empty(nodes.shape[0], dtype=np.bool_)
+    for k in range(nodes.shape[0]):
+        n = nodes[k]
+        cx, cy = corner[n, 0], corner[n, 1]
+        dx, dy = points[k, 0] - cx, points[k, 1] - cy
+        scale_d = np.hypot(dx, dy)
+        if own[k]:
+            ax, ay, bx, by = prev[n, 0] - cx, prev[n, 1] - cy, nxt[n, 0] - cx, nxt[n, 1] - cy
+        else:
+            ax, ay, bx, by = oprev[n, 0] - cx, oprev[n, 1] - cy, onext[n, 0] - cx, onext[n, 1] - cy
+        sa = (dx * ay - dy * ax) / (scale_d * np.hypot(ax, ay) + 1e-12)
+        sb = (dx * by - dy * bx) / (scale_d * np.hypot(bx, by) + 1e-12)
+        through = (sa > TANGENT_SLACK and sb < -TANGENT_SLACK) or (sa < -TANGENT_SLACK and sb > TANGENT_SLACK)
+        out[k] = tip[n] or not through
     return out
 
 
-def _segments_touch_box(
-    p0: FloatArray, p1: FloatArray, lo: FloatArray, hi: FloatArray
-) -> npt.NDArray[np.bool_]:
-    """Liang-Barsky: whether each segment ``p0[i] -> p1[i]`` meets the closed box ``[lo, hi]``."""
-    t0 = np.zeros(len(p0))
-    t1 = np.ones(len(p0))
-    d = p1 - p0
-    for axis in (0, 1):
-        da = d[:, axis]
-        with np.errstate(divide="ignore", invalid="ignore"):
-            ta = (lo[axis] - p0[:, axis]) / da
-            tb = (hi[axis] - p0[:, axis]) / da
-        parallel = da == 0.0
-        inside = (p0[:, axis] >= lo[axis]) & (p0[:, axis] <= hi[axis])
-        t_enter = np.where(parallel, np.where(inside, 0.0, 2.0), np.minimum(ta, tb))
-        t_exit = np.where(parallel, np.where(inside, 1.0, -1.0), np.maximum(ta, tb))
-        t0 = np.maximum(t0, t_enter)
-        t1 = np.minimum(t1, t_exit)
-    hit: npt.NDArray[np.bool_] = t0 <= t1
-    return hit
+@numba.njit(cache=True)
+def _crossing_kernel(
+    pos: FloatArray, i: IntArray, j: IntArray, lo: FloatArray, hi: FloatArray
+) -> npt.NDArray[np.bool_]:  # pragma: no cover - compiled
+    """Per pair ``(i[k], j[k])``: the segment between the nodes' positions (grid coordinates) has a
+    bounding box that overlaps one of the boxes ``[lo[b], hi[b]]`` and meets one of them
+    (a Liang-Barsky test)."""
+    out = np.zeros(i.shape[0], dtype=np.bool_)
+    n_boxes = lo.shape[0]
+    for k in range(i.shape[0]):
+        p0r, p0c = pos[i[k], 0], pos[i[k], 1]
+        p1r, p1c = pos[j[k], 0], pos[j[k], 1]
+        lo_r, hi_r = min(p0r, p1r), max(p0r, p1r)
+        lo_c, hi_c = min(p0c, p1c), max(p0c, p1c)
+        overlap = False
+        for b in range(n_boxes):
+            if lo_r <= hi[b, 0] and lo_c <= hi[b, 1] and hi_r >= lo[b, 0] and hi_c >= lo[b, 1]:
+                overlap = True
+                break
+        if not overlap:
+            continue
+        dr, dc = p1r - p0r, p1c - p0c
+        for b in range(n_boxes):
+            t0, t1 = 0.0, 1.0
+            for axis in range(2):
+                p, da = (p0r, dr) if axis == 0 else (p0c, dc)
+                if da == 0.0:
+                    inside = lo[b, axis] <= p <= hi[b, axis]
+                    t_enter, t_exit = (0.0, 1.0) if inside else (2.0, -1.0)
+                else:
+                    ta = (lo[b, axis] - p) / da
+                    tb = (hi[b, axis] - p) / da
+                    t_enter, t_exit = min(ta, tb), max(ta, tb)
+                t0 = max(t0, t_enter)
+                t1 = min(t1, t_exit)
+            if t0 <= t1:
+                out[k] = True
+                break
+    return out

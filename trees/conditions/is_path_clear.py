@@ -2,6 +2,10 @@
 
 from __future__ import annotations
 
+import functools
+import math
+
+import numba
 import numpy as np
 import numpy.typing as npt
 from py_trees.common import Status
@@ -29,29 +33,61 @@ def blocked_points(
 ) -> npt.NDArray[np.bool_]:
     """``(N,)`` True where the centre of an OCCUPIED cell lies within ``clearance_m`` of the point.
 
-    Only cells whose centre can lie that close are looked at (a point is at most half a cell
-    diagonal from its own cell's centre), and distances are computed for occupied ones alone.
+    ``points_xy`` are map-frame ``(x, y)`` metres. Only cells whose centre can lie that close are
+    looked at (a point is at most half a cell diagonal from its own cell's centre): the offsets of
+    :func:`_near_offsets` around the point's cell.
     """
-    points_xy = np.asarray(points_xy, dtype=np.float64).reshape(-1, 2)
-    blocked = np.zeros(len(points_xy), dtype=bool)
+    points_xy = np.ascontiguousarray(points_xy, dtype=np.float64).reshape(-1, 2)
     if len(points_xy) == 0:
-        return blocked
-    res = grid.resolution
+        return np.zeros(0, dtype=bool)
+    offsets = _near_offsets(float(grid.resolution), float(clearance_m))
+    ox, oy = grid.origin
+    return _blocked_kernel(
+        grid.state, points_xy, offsets, float(ox), float(oy), float(grid.resolution), float(clearance_m)
+    )
+
+
+@functools.lru_cache(maxsize=16)
+def _near_offsets(res: float, clearance_m: float) -> npt.NDArray[np.int64]:
+    """``(K, 2)`` ``(row, col)`` offsets of the cells whose centre may lie within ``clearance_m``
+    metres of a point in the centre cell (cells of ``res`` metres)."""
     r = int(np.ceil(clearance_m / res)) + 1
     dr, dc = np.mgrid[-r : r + 1, -r : r + 1]
-    offsets = np.stack([dr.ravel(), dc.ravel()], axis=1)
-    offsets = offsets[np.hypot(offsets[:, 0], offsets[:, 1]) * res <= clearance_m + res * np.sqrt(2.0)]
-    cells = grid.world_to_cell(points_xy)[:, None, :] + offsets[None, :, :]
-    inside = grid.in_bounds(cells)
-    rows = np.clip(cells[..., 0], 0, grid.shape[0] - 1)
-    cols = np.clip(cells[..., 1], 0, grid.shape[1] - 1)
-    point, offset = np.nonzero((grid.state[rows, cols] == OCCUPIED) & inside)
-    if point.size == 0:
-        return blocked
-    centres = grid.cell_to_world(cells[point, offset])
-    near = np.hypot(*(centres - points_xy[point]).T) <= clearance_m
-    blocked[point[near]] = True
-    return blocked
+    offsets = np.stack([dr.ravel(), dc.ravel()], axis=1).astype(np.int64)
+    near = np.hypot(offsets[:, 0], offsets[:, 1]) * res <= clearance_m + res * np.sqrt(2.0)
+    out: npt.NDArray[np.int64] = np.ascontiguousarray(offsets[near])
+    out.flags.writeable = False
+    return out
+
+
+@numba.njit(cache=True)
+def _blocked_kernel(
+    state: npt.NDArray[np.int8],
+    points: npt.NDArray[np.float64],
+    offsets: npt.NDArray[np.int64],
+    ox: float,
+    oy: float,
+    res: float,
+    clearance_m: float,
+) -> npt.NDArray[np.bool_]:  # pragma: no cover - compiled
+    """Per point (map-frame metres): an OCCUPIED cell among ``offsets`` around its cell whose centre
+    is within ``clearance_m`` (the arithmetic of ``OccupancyGrid.world_to_cell`` / ``cell_to_world``)."""
+    h, w = state.shape
+    out = np.zeros(points.shape[0], dtype=np.bool_)
+    for p in range(points.shape[0]):
+        px, py = points[p, 0], points[p, 1]
+        col = np.int64(math.floor((px - ox) / res))
+        row = np.int64(math.floor((py - oy) / res))
+        for k in range(offsets.shape[0]):
+            r, c = row + offsets[k, 0], col + offsets[k, 1]
+            if r < 0 or r >= h or c < 0 or c >= w or state[r, c] != OCCUPIED:
+                continue
+            cx = ox + (float(c) + 0.5) * res
+            cy = oy + (float(r) + 0.5) * res
+            if np.hypot(cx - px, cy - py) <= clearance_m:
+                out[p] = True
+                break
+    return out
 
 
 class IsPathClear(MissionBehaviour):

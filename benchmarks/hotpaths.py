@@ -1,0 +1,317 @@
+"""Per-tick hot paths of a simulated episode: compiled kernels against the numpy code they replaced.
+
+Each peer is the previous vectorised numpy implementation, kept here verbatim in behaviour; ours
+must give bit-identical results (``extra["identical"]``), since benchmark episodes must not change.
+Workloads are sized like one tick of the outdoor ``factory`` scene (0.1 m cells):
+
+* ``follower``: :meth:`skills.following.PathFollower.command` on 6-waypoint paths (called once per
+  physics sub-step) against the numpy projection and look-ahead point.
+* ``clearance``: :meth:`sim.world.SimWorld.clearance` (each motion sub-step) against the minimum
+  of :meth:`sim.world.Footprints.signed_distance`.
+* ``path_clear``: :func:`trees.conditions.is_path_clear.blocked_points` for 200 path points
+  against the gather-all-offsets numpy version.
+* ``tangent`` / ``crossing``: :meth:`skills.planning.visibility_graph.VisibilityGraph.tangent_at`
+  and the candidate pairs crossing changed boxes (one map update) against their numpy forms.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+
+import numpy as np
+import numpy.typing as npt
+
+from benchmarks.common import BenchRecord, median_ms
+from memory.occupancy import OCCUPIED, OccupancyGrid
+from memory.types import Pose2D
+from sim.world import Footprints
+from skills.following import PathFollower, _arc_lengths, _clean_path, _point_at, _project
+from skills.planning.costmap import CellBox
+from skills.planning.visibility_graph import TANGENT_SLACK, VisibilityGraph
+from trees.conditions.is_path_clear import blocked_points
+
+FloatArray = npt.NDArray[np.float64]
+IntArray = npt.NDArray[np.int64]
+BoolArray = npt.NDArray[np.bool_]
+
+
+# ------------------------------------------------------------------------------ numpy peers
+def project_numpy(pts: FloatArray, cum: FloatArray, xy: FloatArray, s_min: float) -> tuple[float, float]:
+    """Peer of ``skills.following._project`` (metres, map frame)."""
+    if len(pts) == 1:
+        return 0.0, float(np.hypot(*(pts[0] - xy)))
+    a, b = pts[:-1], pts[1:]
+    seg_len = np.diff(cum)
+    d = b - a
+    t = np.einsum("ij,ij->i", xy - a, d) / seg_len**2
+    t_min = np.clip((s_min - cum[:-1]) / seg_len, 0.0, 1.0)
+    t = np.clip(t, t_min, 1.0)
+    closest = a + t[:, None] * d
+    dist = np.hypot(*(closest - xy).T)
+    dist[cum[1:] < s_min] = np.inf
+    i = int(np.argmin(dist))
+    return float(cum[i] + t[i] * seg_len[i]), float(dist[i])
+
+
+def point_at_numpy(pts: FloatArray, cum: FloatArray, s: float) -> FloatArray:
+    """Peer of ``skills.following._point_at`` (metres, map frame)."""
+    if len(pts) == 1:
+        return pts[0]
+    i = int(np.clip(np.searchsorted(cum, s, side="right") - 1, 0, len(pts) - 2))
+    frac = (s - cum[i]) / (cum[i + 1] - cum[i])
+    return np.asarray(pts[i] + min(max(frac, 0.0), 1.0) * (pts[i + 1] - pts[i]), dtype=np.float64)
+
+
+def clearance_numpy(fp: Footprints, x: float, y: float, body_top_m: float = math.inf) -> float:
+    """Peer of ``SimWorld.clearance``: the minimum signed distance to the bodies below ``body_top_m``."""
+    if len(fp) == 0:
+        return math.inf
+    distances = fp.signed_distance(x, y)
+    if math.isfinite(body_top_m):
+        distances = distances[fp.z_min < body_top_m]
+    return float(distances.min()) if len(distances) else math.inf
+
+
+def blocked_points_numpy(grid: OccupancyGrid, points_xy: FloatArray, clearance_m: float) -> BoolArray:
+    """Peer of ``trees.conditions.is_path_clear.blocked_points``."""
+    points_xy = np.asarray(points_xy, dtype=np.float64).reshape(-1, 2)
+    blocked = np.zeros(len(points_xy), dtype=bool)
+    if len(points_xy) == 0:
+        return blocked
+    res = grid.resolution
+    r = int(np.ceil(clearance_m / res)) + 1
+    dr, dc = np.mgrid[-r : r + 1, -r : r + 1]
+    offsets = np.stack([dr.ravel(), dc.ravel()], axis=1)
+    offsets = offsets[np.hypot(offsets[:, 0], offsets[:, 1]) * res <= clearance_m + res * np.sqrt(2.0)]
+    cells = grid.world_to_cell(points_xy)[:, None, :] + offsets[None, :, :]
+    inside = grid.in_bounds(cells)
+    rows = np.clip(cells[..., 0], 0, grid.shape[0] - 1)
+    cols = np.clip(cells[..., 1], 0, grid.shape[1] - 1)
+    point, offset = np.nonzero((grid.state[rows, cols] == OCCUPIED) & inside)
+    if point.size == 0:
+        return blocked
+    centres = grid.cell_to_world(cells[point, offset])
+    near = np.hypot(*(centres - points_xy[point]).T) <= clearance_m
+    blocked[point[near]] = True
+    return blocked
+
+
+def tangent_numpy(
+    graph: VisibilityGraph, nodes: IntArray, points: FloatArray, exact: bool | BoolArray = False
+) -> BoolArray:
+    """Peer of ``VisibilityGraph.tangent_at`` (grid coordinates)."""
+    corner = graph._corner[nodes]
+    d = points - corner
+    scale_d = np.hypot(d[:, 0], d[:, 1])
+    own = np.broadcast_to(np.asarray(exact, dtype=bool), (len(nodes),))[:, None]
+    ea = np.where(own, graph._prev[nodes], graph._oprev[nodes]) - corner
+    eb = np.where(own, graph._next[nodes], graph._onext[nodes]) - corner
+    sa = (d[:, 0] * ea[:, 1] - d[:, 1] * ea[:, 0]) / (scale_d * np.hypot(ea[:, 0], ea[:, 1]) + 1e-12)
+    sb = (d[:, 0] * eb[:, 1] - d[:, 1] * eb[:, 0]) / (scale_d * np.hypot(eb[:, 0], eb[:, 1]) + 1e-12)
+    through = ((sa > TANGENT_SLACK) & (sb < -TANGENT_SLACK)) | ((sa < -TANGENT_SLACK) & (sb > TANGENT_SLACK))
+    ok: BoolArray = graph._tip[nodes] | ~through
+    return ok
+
+
+def segments_touch_box_numpy(p0: FloatArray, p1: FloatArray, lo: FloatArray, hi: FloatArray) -> BoolArray:
+    """Liang-Barsky: whether each segment ``p0[i] -> p1[i]`` meets the closed box ``[lo, hi]``."""
+    t0 = np.zeros(len(p0))
+    t1 = np.ones(len(p0))
+    d = p1 - p0
+    for axis in (0, 1):
+        da = d[:, axis]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            ta = (lo[axis] - p0[:, axis]) / da
+            tb = (hi[axis] - p0[:, axis]) / da
+        parallel = da == 0.0
+        inside = (p0[:, axis] >= lo[axis]) & (p0[:, axis] <= hi[axis])
+        t_enter = np.where(parallel, np.where(inside, 0.0, 2.0), np.minimum(ta, tb))
+        t_exit = np.where(parallel, np.where(inside, 1.0, -1.0), np.maximum(ta, tb))
+        t0 = np.maximum(t0, t_enter)
+        t1 = np.minimum(t1, t_exit)
+    hit: BoolArray = t0 <= t1
+    return hit
+
+
+def crossing_numpy(graph: VisibilityGraph, boxes: list[CellBox]) -> tuple[IntArray, IntArray]:
+    """Peer of ``VisibilityGraph._crossing``: candidate pairs whose segment may touch a box."""
+    i, j = graph._cand_i, graph._cand_j
+    if len(i) == 0 or not boxes:
+        return i[:0], j[:0]
+    lo = np.array([[b.r0 - 1.0, b.c0 - 1.0] for b in boxes])
+    hi = np.array([[b.r1 + 1.0, b.c1 + 1.0] for b in boxes])
+    pi, pj = graph.pos[i], graph.pos[j]
+    seg_lo, seg_hi = np.minimum(pi, pj), np.maximum(pi, pj)
+    overlap = np.zeros(len(i), dtype=bool)
+    for k in range(len(boxes)):
+        overlap |= (seg_lo <= hi[k]).all(axis=1) & (seg_hi >= lo[k]).all(axis=1)
+    i, j, pi, pj = i[overlap], j[overlap], pi[overlap], pj[overlap]
+    touch = np.zeros(len(i), dtype=bool)
+    for k in range(len(boxes)):
+        rest = np.flatnonzero(~touch)
+        touch[rest] = segments_touch_box_numpy(pi[rest], pj[rest], lo[k], hi[k])
+    return i[touch], j[touch]
+
+
+# ------------------------------------------------------------------------------ workloads
+def random_footprints(rng: np.random.Generator, count: int, extent_m: float) -> Footprints:
+    """``count`` rotated rectangles (0.1-5 m sides, 0-2 m high bottoms) in an ``extent_m`` square."""
+    yaw = rng.uniform(-math.pi, math.pi, count)
+    z_min = np.where(rng.random(count) < 0.2, rng.uniform(0.0, 2.0, count), 0.0)
+    return Footprints(
+        centre=rng.uniform(0.0, extent_m, (count, 2)),
+        half=rng.uniform(0.05, 2.5, (count, 2)),
+        cos=np.cos(yaw),
+        sin=np.sin(yaw),
+        z_min=z_min,
+        z_max=z_min + rng.uniform(0.1, 2.0, count),
+        kind=np.zeros(count, dtype=np.int64),
+        index=np.arange(count, dtype=np.int64),
+    )
+
+
+def random_grid(rng: np.random.Generator, shape: tuple[int, int], occupied: float) -> OccupancyGrid:
+    """A 0.1 m grid whose cells are OCCUPIED with probability ``occupied``, else FREE or UNKNOWN."""
+    res = 0.1
+    grid = OccupancyGrid.from_bounds((0.0, 0.0, shape[1] * res, shape[0] * res), res, margin_m=0.0)
+    p = [0.3 * (1.0 - occupied), 0.7 * (1.0 - occupied), occupied]
+    grid.state[:] = rng.choice(np.array([-1, 0, 1], dtype=np.int8), size=grid.state.shape, p=p)
+    return grid
+
+
+def random_graph(rng: np.random.Generator, nodes: int, extent: float) -> VisibilityGraph:
+    """A graph whose node arrays hold ``nodes`` random positions, corners and sides (grid coordinates)."""
+    graph = VisibilityGraph(16, 1.0, 60.0, 2.0)
+    graph.alive = np.ones(nodes, dtype=bool)
+    for name in ("pos", "_corner", "_prev", "_next", "_oprev", "_onext"):
+        setattr(graph, name, rng.uniform(0.0, extent, (nodes, 2)))
+    graph._tip = rng.random(nodes) < 0.05
+    return graph
+
+
+def random_paths(rng: np.random.Generator, count: int, waypoints: int) -> list[FloatArray]:
+    """``count`` random walks of ``waypoints`` points, 0.01-3 m steps (metres)."""
+    return [np.cumsum(rng.normal(size=(waypoints, 2)) * rng.uniform(0.01, 3.0), axis=0) for _ in range(count)]
+
+
+def _record(
+    name: str, workload: str, ours: Callable[[], object], peer: Callable[[], object], repeats: int, same: bool
+) -> BenchRecord:
+    ours_ms, _ = median_ms(ours, repeats)
+    peer_ms, _ = median_ms(peer, repeats)
+    return BenchRecord(
+        "hotpaths", f"{name}: {workload}", ours_ms, "numpy (previous)", peer_ms, {"identical": same}
+    )
+
+
+def run(quick: bool = False) -> list[BenchRecord]:
+    """All hot-path records (``quick``: fewer inputs and repeats)."""
+    rng = np.random.default_rng(0)
+    repeats = 3 if quick else 15
+    records = []
+
+    # Path follower: one projection + look-ahead point per sub-step.
+    paths = random_paths(rng, 50 if quick else 400, 6)
+    poses = [Pose2D(float(p[0, 0] + rng.normal()), float(p[0, 1] + rng.normal()), 0.0) for p in paths]
+    prepared = [(pts, _arc_lengths(pts)) for pts in (_clean_path(p) for p in paths)]
+
+    def ours_follow() -> list[object]:
+        return [
+            (_project(pts, cum, np.array([q.x, q.y]), 0.3), _point_at(pts, cum, 0.9).tolist())
+            for (pts, cum), q in zip(prepared, poses, strict=True)
+        ]
+
+    def peer_follow() -> list[object]:
+        return [
+            (project_numpy(pts, cum, np.array([q.x, q.y]), 0.3), point_at_numpy(pts, cum, 0.9).tolist())
+            for (pts, cum), q in zip(prepared, poses, strict=True)
+        ]
+
+    follower = PathFollower()
+    for path, pose in zip(paths, poses, strict=True):
+        follower.command(pose, path)  # compiles the kernels before timing
+    records.append(
+        _record(
+            "follower",
+            f"{len(paths)} projections",
+            ours_follow,
+            peer_follow,
+            repeats,
+            ours_follow() == peer_follow(),
+        )
+    )
+
+    # World clearance: each robot sub-step.
+    fp = random_footprints(rng, 81, 60.0)
+    pts = rng.uniform(-5.0, 65.0, (200 if quick else 2000, 2)).tolist()
+    from sim.world import _nearest_signed_distance
+
+    def ours_clear() -> list[float]:
+        return [
+            float(_nearest_signed_distance(fp.centre, fp.half, fp.cos, fp.sin, fp.z_min, x, y, 0.7))
+            for x, y in pts
+        ]
+
+    def peer_clear() -> list[float]:
+        return [clearance_numpy(fp, x, y, 0.7) for x, y in pts]
+
+    records.append(
+        _record(
+            "clearance",
+            f"{len(pts)} points, 81 bodies",
+            ours_clear,
+            peer_clear,
+            repeats,
+            ours_clear() == peer_clear(),
+        )
+    )
+
+    # IsPathClear: a path of 200 points on a 0.1 m grid.
+    grid = random_grid(rng, (400, 400), 0.01)
+    path_pts = rng.uniform(5.0, 35.0, (200, 2))
+    same = bool(
+        np.array_equal(blocked_points(grid, path_pts, 0.2), blocked_points_numpy(grid, path_pts, 0.2))
+    )
+    records.append(
+        _record(
+            "path_clear",
+            "200 points, 0.2 m clearance",
+            lambda: blocked_points(grid, path_pts, 0.2),
+            lambda: blocked_points_numpy(grid, path_pts, 0.2),
+            repeats,
+            same,
+        )
+    )
+
+    # Visibility graph: tangency of candidate pairs, pairs crossing an update's boxes.
+    graph = random_graph(rng, 3000, 500.0)
+    m = 5000 if quick else 50000
+    nodes = rng.integers(0, 3000, m)
+    points = rng.uniform(0.0, 500.0, (m, 2))
+    same = bool(np.array_equal(graph.tangent_at(nodes, points), tangent_numpy(graph, nodes, points)))
+    records.append(
+        _record(
+            "tangent",
+            f"{m} node/point pairs",
+            lambda: graph.tangent_at(nodes, points),
+            lambda: tangent_numpy(graph, nodes, points),
+            repeats,
+            same,
+        )
+    )
+    graph._cand_i, graph._cand_j = rng.integers(0, 3000, m), rng.integers(0, 3000, m)
+    boxes = [CellBox(int(r), int(r + 10), int(c), int(c + 10)) for r, c in rng.integers(0, 490, (15, 2))]
+    ours_c, peer_c = graph._crossing(boxes), crossing_numpy(graph, boxes)
+    same = all(np.array_equal(a, b) for a, b in zip(ours_c, peer_c, strict=True))
+    records.append(
+        _record(
+            "crossing",
+            f"{m} candidate pairs, 15 boxes",
+            lambda: graph._crossing(boxes),
+            lambda: crossing_numpy(graph, boxes),
+            repeats,
+            same,
+        )
+    )
+    return records
