@@ -10,6 +10,10 @@ Workloads are sized like one tick of the outdoor ``factory`` scene (0.1 m cells)
   of :meth:`sim.world.Footprints.signed_distance`.
 * ``path_clear``: :func:`trees.conditions.is_path_clear.blocked_points` for 200 path points
   against the gather-all-offsets numpy version.
+* ``lidar``: :class:`sim.sensors.Lidar`'s analytic scan (720 beams in ``factory``) against the
+  numpy slab test over every rectangle-beam pair.
+* ``camera``: the post-processing of one rendered frame (depth, painted floor, object indices;
+  ``sim.sensors._finish_frame``) against the numpy version, on frames rendered in ``factory``.
 * ``tangent`` / ``crossing``: :meth:`skills.planning.visibility_graph.VisibilityGraph.tangent_at`
   and the candidate pairs crossing changed boxes (one map update) against their numpy forms.
 """
@@ -25,6 +29,8 @@ import numpy.typing as npt
 from benchmarks.common import BenchRecord, median_ms
 from memory.occupancy import OCCUPIED, OccupancyGrid
 from memory.types import Pose2D
+from sim.sensors import _CORNER_SIGNS, FLOOR_RGB, Camera, Lidar, _finish_frame
+from sim.simulation import Simulation
 from sim.world import Footprints
 from skills.following import PathFollower, _arc_lengths, _clean_path, _point_at, _project
 from skills.planning.costmap import CellBox
@@ -152,6 +158,162 @@ def crossing_numpy(graph: VisibilityGraph, boxes: list[CellBox]) -> tuple[IntArr
         rest = np.flatnonzero(~touch)
         touch[rest] = segments_touch_box_numpy(pi[rest], pj[rest], lo[k], hi[k])
     return i[touch], j[touch]
+
+
+def scan_analytic_numpy(lidar: Lidar, pose: Pose2D) -> FloatArray:
+    """Peer of ``Lidar._scan_analytic``: ranges (metres) by a slab test per rectangle-beam pair."""
+    fp = lidar.world.footprints
+    n = len(lidar.angles)
+    ranges = np.full(n, np.inf)
+    sel = lidar._seen
+    if len(sel) == 0:
+        return ranges
+    c, s, half = fp.cos[sel], fp.sin[sel], fp.half[sel]
+    rel = np.array([pose.x, pose.y]) - fp.centre[sel]
+    ox = c * rel[:, 0] + s * rel[:, 1]
+    oy = -s * rel[:, 0] + c * rel[:, 1]
+    cx = half[:, None, 0] * _CORNER_SIGNS[None, :, 0]
+    cy = half[:, None, 1] * _CORNER_SIGNS[None, :, 1]
+    wx = c[:, None] * cx - s[:, None] * cy - rel[:, None, 0]
+    wy = s[:, None] * cx + c[:, None] * cy - rel[:, None, 1]
+    corner_angle = np.arctan2(wy, wx) - pose.yaw
+    spread = (corner_angle - corner_angle[:, :1] + math.pi) % (2.0 * math.pi) - math.pi
+    lo = corner_angle[:, 0] + spread.min(axis=1)
+    hi = corner_angle[:, 0] + spread.max(axis=1)
+    step = 2.0 * math.pi / n
+    first = np.ceil((lo + math.pi) / step).astype(np.int64) - 1
+    last = np.floor((hi + math.pi) / step).astype(np.int64) + 1
+    inside = (np.abs(ox) <= half[:, 0]) & (np.abs(oy) <= half[:, 1])
+    count = np.where(inside, n, np.minimum(last - first + 1, n))
+    first = np.where(inside, 0, first)
+    rect = np.repeat(np.arange(len(sel)), count)
+    offset = np.arange(int(count.sum())) - np.repeat(np.cumsum(count) - count, count)
+    beam = (np.repeat(first, count) + offset) % n
+    beam_angle = lidar.angles[beam] + pose.yaw
+    ca, sa = np.cos(beam_angle), np.sin(beam_angle)
+    dx = c[rect] * ca + s[rect] * sa
+    dy = -s[rect] * ca + c[rect] * sa
+    hx, hy, px, py = half[rect, 0], half[rect, 1], ox[rect], oy[rect]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        tx1, tx2 = (-hx - px) / dx, (hx - px) / dx
+        ty1, ty2 = (-hy - py) / dy, (hy - py) / dy
+        t_near = np.maximum(np.minimum(tx1, tx2), np.minimum(ty1, ty2))
+        t_far = np.minimum(np.maximum(tx1, tx2), np.maximum(ty1, ty2))
+        hit = (t_far >= t_near) & (t_far >= 0.0)
+    t = np.where(hit, np.maximum(t_near, 0.0), np.inf)
+    np.minimum.at(ranges, beam, t)
+    ranges[ranges > lidar.spec.max_range_m] = np.inf
+    return ranges
+
+
+RawFrame = tuple[
+    npt.NDArray[np.uint8], npt.NDArray[np.float32], npt.NDArray[np.int32], tuple[float, float], float
+]
+"""A renderer's output with its pose: ``(rgba, zbuf, seg, eye_xy, yaw)``."""
+
+
+def finish_frame_numpy(
+    cam: Camera, raw: RawFrame
+) -> tuple[npt.NDArray[np.uint8], npt.NDArray[np.float32], npt.NDArray[np.int32]]:
+    """Peer of ``sim.sensors._finish_frame``: RGB, depth (metres) and object indices in numpy."""
+    rgba, zbuf_raw, seg, eye, yaw = raw
+    spec = cam.spec
+    h, w = spec.height_px, spec.width_px
+    rgb = np.ascontiguousarray(np.asarray(rgba, dtype=np.uint8).reshape(h, w, 4)[:, :, :3])
+    zbuf = np.asarray(zbuf_raw, dtype=np.float64).reshape(h, w)
+    seg_ids = np.asarray(seg, dtype=np.int64).reshape(h, w)
+    near, far = spec.near_m, spec.far_m
+    depth = (far * near / (far - (far - near) * zbuf)).astype(np.float32)
+    empty = seg_ids < 0
+    depth[empty] = np.inf
+    rays = cam._floor
+    pix = empty & rays.hits
+    if pix.any():
+        c, s = math.cos(yaw), math.sin(yaw)
+        fwd, left = rays.forward[pix], rays.left[pix]
+        x = eye[0] + c * fwd - s * left
+        y = eye[1] + s * fwd + c * left
+        xmin, ymin, xmax, ymax = cam.world.floor_extent
+        on_floor = (x >= xmin) & (x <= xmax) & (y >= ymin) & (y <= ymax)
+        rows, cols = np.nonzero(pix)
+        rows, cols = rows[on_floor], cols[on_floor]
+        depth[rows, cols] = rays.depth[rows, cols]
+        rgb[rows, cols] = FLOOR_RGB
+    return rgb, depth, cam.world.segmentation_to_objects(seg_ids)
+
+
+def finish_frame_compiled(
+    cam: Camera, raw: RawFrame
+) -> tuple[npt.NDArray[np.uint8], npt.NDArray[np.float32], npt.NDArray[np.int32]]:
+    """Ours: :func:`sim.sensors._finish_frame` called as :meth:`sim.sensors.Camera.render` does."""
+    rgba, zbuf, seg, eye, yaw = raw
+    rays = cam._floor
+    xmin, ymin, xmax, ymax = cam.world.floor_extent
+    return _finish_frame(  # type: ignore[no-any-return]
+        rgba,
+        zbuf,
+        seg,
+        float(cam.spec.near_m),
+        float(cam.spec.far_m),
+        rays.hits,
+        rays.forward,
+        rays.left,
+        rays.depth,
+        float(eye[0]),
+        float(eye[1]),
+        math.cos(yaw),
+        math.sin(yaw),
+        (float(xmin), float(ymin), float(xmax), float(ymax)),
+        FLOOR_RGB,
+        cam.world.segmentation_lut,
+    )
+
+
+def render_raw(cam: Camera, pose: Pose2D) -> RawFrame:
+    """Render the view of ``cam`` from ``pose`` with the tiny renderer, as ``Camera.render`` does."""
+    import pybullet
+
+    spec = cam.spec
+    yaw = pose.yaw + spec.yaw_offset_rad
+    eye = cam.optical_centre(pose)
+    cp, sp = math.cos(spec.pitch_rad), math.sin(spec.pitch_rad)
+    target = [eye[0] + cp * math.cos(yaw), eye[1] + cp * math.sin(yaw), eye[2] - sp]
+    client = cam.world.client
+    view = pybullet.computeViewMatrix(list(eye), target, [0.0, 0.0, 1.0], physicsClientId=client)
+    _, _, rgba, zbuf, seg = pybullet.getCameraImage(
+        spec.width_px,
+        spec.height_px,
+        view,
+        cam._projection,
+        shadow=0,
+        renderer=pybullet.ER_TINY_RENDERER,
+        physicsClientId=client,
+    )
+    h, w = spec.height_px, spec.width_px
+    return (
+        np.asarray(rgba, dtype=np.uint8).reshape(h, w, 4),
+        np.asarray(zbuf, dtype=np.float32).reshape(h, w),
+        np.asarray(seg, dtype=np.int32).reshape(h, w),
+        (eye[0], eye[1]),
+        yaw,
+    )
+
+
+def frames_equal(a: tuple[npt.NDArray[np.generic], ...], b: tuple[npt.NDArray[np.generic], ...]) -> bool:
+    """Whether two tuples of arrays have the same dtypes, shapes and bytes."""
+    return all(
+        x.dtype == y.dtype and x.shape == y.shape and x.tobytes() == y.tobytes()
+        for x, y in zip(a, b, strict=True)
+    )
+
+
+def random_poses(rng: np.random.Generator, sim: Simulation, count: int) -> list[Pose2D]:
+    """``count`` poses spread over the scene's bounds (and a metre beyond)."""
+    x0, y0, x1, y1 = sim.scene.bounds
+    return [
+        Pose2D(*(float(v) for v in rng.uniform([x0 - 1, y0 - 1, -4.0], [x1 + 1, y1 + 1, 4.0])))
+        for _ in range(count)
+    ]
 
 
 # ------------------------------------------------------------------------------ workloads
@@ -283,6 +445,34 @@ def run(quick: bool = False) -> list[BenchRecord]:
             same,
         )
     )
+
+    # Sensors in the outdoor factory: one LiDAR scan, one camera frame's post-processing.
+    with Simulation.create("factory", "spot") as sim:
+        lidar, cam = sim.robot.lidar, sim.robot.cameras[0]
+        poses = random_poses(rng, sim, 20 if quick else 200)
+        same = all(np.array_equal(lidar._scan_analytic(q), scan_analytic_numpy(lidar, q)) for q in poses)
+        records.append(
+            _record(
+                "lidar",
+                f"{len(poses)} scans of 720 beams, factory",
+                lambda: [lidar._scan_analytic(q) for q in poses],
+                lambda: [scan_analytic_numpy(lidar, q) for q in poses],
+                repeats,
+                same,
+            )
+        )
+        raws = [render_raw(cam, q) for q in poses]
+        same = all(frames_equal(finish_frame_compiled(cam, r), finish_frame_numpy(cam, r)) for r in raws)
+        records.append(
+            _record(
+                "camera",
+                f"{len(raws)} frames of 112x84 px, factory",
+                lambda: [finish_frame_compiled(cam, r) for r in raws],
+                lambda: [finish_frame_numpy(cam, r) for r in raws],
+                repeats,
+                same,
+            )
+        )
 
     # Visibility graph: tangency of candidate pairs, pairs crossing an update's boxes.
     graph = random_graph(rng, 3000, 500.0)

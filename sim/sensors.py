@@ -24,6 +24,7 @@ from __future__ import annotations
 import math
 from typing import Literal
 
+import numba
 import numpy as np
 import numpy.typing as npt
 import pybullet
@@ -126,25 +127,71 @@ class Lidar:
         inside = (np.abs(ox) <= half[:, 0]) & (np.abs(oy) <= half[:, 1])
         count = np.where(inside, n, np.minimum(last - first + 1, n))
         first = np.where(inside, 0, first)
-        rect = np.repeat(np.arange(len(sel)), count)
-        offset = np.arange(int(count.sum())) - np.repeat(np.cumsum(count) - count, count)
-        beam = (np.repeat(first, count) + offset) % n
-        # Beam direction in the rectangle's frame, then the slab test.
-        beam_angle = self.angles[beam] + pose.yaw
-        ca, sa = np.cos(beam_angle), np.sin(beam_angle)
-        dx = c[rect] * ca + s[rect] * sa
-        dy = -s[rect] * ca + c[rect] * sa
-        hx, hy, px, py = half[rect, 0], half[rect, 1], ox[rect], oy[rect]
-        with np.errstate(divide="ignore", invalid="ignore"):
-            tx1, tx2 = (-hx - px) / dx, (hx - px) / dx
-            ty1, ty2 = (-hy - py) / dy, (hy - py) / dy
-            t_near = np.maximum(np.minimum(tx1, tx2), np.minimum(ty1, ty2))
-            t_far = np.minimum(np.maximum(tx1, tx2), np.maximum(ty1, ty2))
-            hit = (t_far >= t_near) & (t_far >= 0.0)
-        t = np.where(hit, np.maximum(t_near, 0.0), np.inf)
-        np.minimum.at(ranges, beam, t)
+        # Beam directions in the map frame (the same values per beam as per rectangle-beam pair).
+        beam_angle = self.angles + pose.yaw
+        _slab_hits(
+            ranges,
+            np.ascontiguousarray(first, dtype=np.int64),
+            np.ascontiguousarray(count, dtype=np.int64),
+            np.ascontiguousarray(c),
+            np.ascontiguousarray(s),
+            np.ascontiguousarray(half[:, 0]),
+            np.ascontiguousarray(half[:, 1]),
+            np.ascontiguousarray(ox),
+            np.ascontiguousarray(oy),
+            np.cos(beam_angle),
+            np.sin(beam_angle),
+        )
         ranges[ranges > self.spec.max_range_m] = np.inf
         return ranges
+
+
+@numba.njit(cache=True)
+def _np_min(a: float, b: float) -> float:  # pragma: no cover - compiled
+    """``np.minimum`` of two floats (NaN propagates)."""
+    return a if (a <= b or a != a) else b
+
+
+@numba.njit(cache=True)
+def _np_max(a: float, b: float) -> float:  # pragma: no cover - compiled
+    """``np.maximum`` of two floats (NaN propagates)."""
+    return a if (a >= b or a != a) else b
+
+
+@numba.njit(cache=True, error_model="numpy")  # a beam parallel to a side divides by zero (inf)
+def _slab_hits(
+    ranges: npt.NDArray[np.float64],
+    first: npt.NDArray[np.int64],
+    count: npt.NDArray[np.int64],
+    c: npt.NDArray[np.float64],
+    s: npt.NDArray[np.float64],
+    hx: npt.NDArray[np.float64],
+    hy: npt.NDArray[np.float64],
+    ox: npt.NDArray[np.float64],
+    oy: npt.NDArray[np.float64],
+    cos_beam: npt.NDArray[np.float64],
+    sin_beam: npt.NDArray[np.float64],
+) -> None:  # pragma: no cover - compiled
+    """Lower ``ranges[b]`` (metres) to the first hit of beam ``b`` with each rectangle ``k`` it may meet.
+
+    Rectangle ``k`` (half-widths ``hx, hy``, rotation ``c, s``, ray origin ``ox, oy`` in its own
+    frame) is tested against the ``count[k]`` beams from ``first[k]`` on (modulo the beam count),
+    with the slab test in the rectangle's frame; the float arithmetic of the vectorised numpy form.
+    """
+    n = ranges.shape[0]
+    for k in range(first.shape[0]):
+        ck, sk, hxk, hyk, px, py = c[k], s[k], hx[k], hy[k], ox[k], oy[k]
+        for o in range(count[k]):
+            b = (first[k] + o) % n
+            ca, sa = cos_beam[b], sin_beam[b]
+            dx = ck * ca + sk * sa
+            dy = -sk * ca + ck * sa
+            tx1, tx2 = (-hxk - px) / dx, (hxk - px) / dx
+            ty1, ty2 = (-hyk - py) / dy, (hyk - py) / dy
+            t_near = _np_max(_np_min(tx1, tx2), _np_min(ty1, ty2))
+            t_far = _np_min(_np_max(tx1, tx2), _np_max(ty1, ty2))
+            if t_far >= t_near and t_far >= 0.0:
+                ranges[b] = _np_min(ranges[b], _np_max(t_near, 0.0))
 
 
 class RateSchedule:
@@ -231,11 +278,19 @@ class Camera:
         prints = self.world.footprints
         if len(prints) == 0:
             return math.inf
-        flat = prints.signed_distance(eye[0], eye[1])
-        above_or_below = np.maximum(np.maximum(prints.z_min - eye[2], eye[2] - prints.z_max), 0.0)
-        inside = (flat < 0.0) & (above_or_below == 0.0)
-        distance = np.where(inside, flat, np.hypot(np.maximum(flat, 0.0), above_or_below))
-        return float(distance.min())
+        return float(
+            _nearest_prism(
+                prints.centre,
+                prints.half,
+                prints.cos,
+                prints.sin,
+                prints.z_min,
+                prints.z_max,
+                float(eye[0]),
+                float(eye[1]),
+                float(eye[2]),
+            )
+        )
 
     def render(self, pose: Pose2D, t: float) -> CameraFrame:
         """Render the view from the robot at ``pose``, stamped with time ``t`` seconds.
@@ -269,21 +324,33 @@ class Camera:
             renderer=pybullet.ER_TINY_RENDERER,
             physicsClientId=self.world.client,
         )
-        rgb = np.ascontiguousarray(np.asarray(rgba, dtype=np.uint8).reshape(h, w, 4)[:, :, :3])
-        zbuf = np.asarray(zbuf, dtype=np.float64).reshape(h, w)
-        seg_ids = np.asarray(seg, dtype=np.int64).reshape(h, w)
-        near, far = spec.near_m, spec.far_m
-        # OpenGL depth buffer -> metric depth along the optical axis.
-        depth = (far * near / (far - (far - near) * zbuf)).astype(np.float32)
-        empty = seg_ids < 0
-        depth[empty] = np.inf
-        self._paint_floor(empty, eye, yaw, rgb, depth)
+        rays = self._floor
+        c, s = math.cos(yaw), math.sin(yaw)
+        xmin, ymin, xmax, ymax = self.world.floor_extent
+        rgb, depth, objects = _finish_frame(
+            np.asarray(rgba, dtype=np.uint8).reshape(h, w, 4),
+            np.asarray(zbuf, dtype=np.float32).reshape(h, w),
+            np.asarray(seg, dtype=np.int32).reshape(h, w),
+            float(spec.near_m),
+            float(spec.far_m),
+            rays.hits,
+            rays.forward,
+            rays.left,
+            rays.depth,
+            float(eye[0]),
+            float(eye[1]),
+            c,
+            s,
+            (float(xmin), float(ymin), float(xmax), float(ymax)),
+            FLOOR_RGB,
+            self.world.segmentation_lut,
+        )
         return CameraFrame(
             name=spec.name,
             t=t,
             rgb=rgb,
             depth=depth,
-            segmentation=self.world.segmentation_to_objects(seg_ids),
+            segmentation=objects,
             intrinsics=self.intrinsics,
             position=eye,
             yaw=math.atan2(math.sin(yaw), math.cos(yaw)),
@@ -307,35 +374,97 @@ class Camera:
             pitch=self.spec.pitch_rad,
         )
 
-    def _paint_floor(
-        self,
-        empty: npt.NDArray[np.bool_],
-        eye: tuple[float, float, float],
-        yaw: float,
-        rgb: npt.NDArray[np.uint8],
-        depth: npt.NDArray[np.float32],
-    ) -> None:
-        """Fill the pixels nothing was drawn on where their ray meets the floor inside its extent."""
-        rays = self._floor
-        pix = empty & rays.hits
-        if not pix.any():
-            return
-        c, s = math.cos(yaw), math.sin(yaw)
-        fwd, left = rays.forward[pix], rays.left[pix]
-        x = eye[0] + c * fwd - s * left
-        y = eye[1] + s * fwd + c * left
-        xmin, ymin, xmax, ymax = self.world.floor_extent
-        on_floor = (x >= xmin) & (x <= xmax) & (y >= ymin) & (y <= ymax)
-        rows, cols = np.nonzero(pix)
-        rows, cols = rows[on_floor], cols[on_floor]
-        depth[rows, cols] = rays.depth[rows, cols]
-        rgb[rows, cols] = FLOOR_RGB
-
 
 # What a lens pressed against a body shows (a dark grey; the body's own colour does not matter).
 BLOCKED_RGB = np.array([40, 40, 40], dtype=np.uint8)
 # The renderer's light dims a horizontal face to 0.934 of its colour (measured).
 FLOOR_RGB = np.array([round(0.934 * 255 * v) for v in FLOOR_COLOR], dtype=np.uint8)
+
+
+@numba.njit(cache=True)
+def _nearest_prism(
+    centre: npt.NDArray[np.float64],
+    half: npt.NDArray[np.float64],
+    cos: npt.NDArray[np.float64],
+    sin: npt.NDArray[np.float64],
+    z_min: npt.NDArray[np.float64],
+    z_max: npt.NDArray[np.float64],
+    x: float,
+    y: float,
+    z: float,
+) -> float:  # pragma: no cover - compiled
+    """Smallest distance (metres, map frame) from ``(x, y, z)`` to the footprints extruded over
+    ``[z_min, z_max]``, negative inside one: :meth:`sim.world.Footprints.signed_distance` in the
+    floor plane combined with the height gap, the same float arithmetic per body."""
+    best = np.inf
+    for k in range(centre.shape[0]):
+        rx, ry = x - centre[k, 0], y - centre[k, 1]
+        qx = abs(cos[k] * rx + sin[k] * ry) - half[k, 0]
+        qy = abs(-sin[k] * rx + cos[k] * ry) - half[k, 1]
+        flat = np.hypot(max(qx, 0.0), max(qy, 0.0)) + min(max(qx, qy), 0.0)
+        gap = max(max(z_min[k] - z, z - z_max[k]), 0.0)
+        d = flat if (flat < 0.0 and gap == 0.0) else np.hypot(max(flat, 0.0), gap)
+        if d < best:
+            best = d
+    return best
+
+
+@numba.njit(cache=True)
+def _finish_frame(
+    rgba: npt.NDArray[np.uint8],
+    zbuf: npt.NDArray[np.float32],
+    seg: npt.NDArray[np.int32],
+    near: float,
+    far: float,
+    floor_hits: npt.NDArray[np.bool_],
+    floor_forward: npt.NDArray[np.float64],
+    floor_left: npt.NDArray[np.float64],
+    floor_depth: npt.NDArray[np.float32],
+    eye_x: float,
+    eye_y: float,
+    c: float,
+    s: float,
+    floor_extent: tuple[float, float, float, float],
+    floor_rgb: npt.NDArray[np.uint8],
+    lut: npt.NDArray[np.int32],
+) -> tuple[npt.NDArray[np.uint8], npt.NDArray[np.float32], npt.NDArray[np.int32]]:  # pragma: no cover
+    """RGB, metric depth (metres, ``inf`` for nothing) and object indices of one rendered frame.
+
+    Per pixel: the OpenGL depth ``zbuf`` becomes depth along the optical axis,
+    ``far * near / (far - (far - near) * z)`` in float64, stored as float32; a pixel nothing was
+    drawn on (``seg < 0``) gets ``inf``, or the floor where its ray meets the floor inside
+    ``floor_extent`` (map-frame ``(xmin, ymin, xmax, ymax)``, the heading's cosine and sine
+    ``c, s``, the optical centre at ``(eye_x, eye_y)``): the floor's depth and colour. Body ids
+    become object indices through ``lut[id + 1]`` (-1 for ids outside it).
+    """
+    h, w = seg.shape
+    rgb = np.empty((h, w, 3), dtype=np.uint8)
+    depth = np.empty((h, w), dtype=np.float32)
+    objects = np.empty((h, w), dtype=np.int32)
+    xmin, ymin, xmax, ymax = floor_extent
+    depth_scale, depth_span = far * near, far - near
+    n_lut = lut.shape[0]
+    for r in range(h):
+        for col in range(w):
+            rgb[r, col, 0] = rgba[r, col, 0]
+            rgb[r, col, 1] = rgba[r, col, 1]
+            rgb[r, col, 2] = rgba[r, col, 2]
+            body = seg[r, col]
+            objects[r, col] = lut[body + 1] if -1 <= body < n_lut - 1 else lut[0]
+            if body >= 0:
+                depth[r, col] = np.float32(depth_scale / (far - depth_span * np.float64(zbuf[r, col])))
+                continue
+            depth[r, col] = np.inf
+            if floor_hits[r, col]:
+                fwd, left = floor_forward[r, col], floor_left[r, col]
+                x = eye_x + c * fwd - s * left
+                y = eye_y + s * fwd + c * left
+                if xmin <= x <= xmax and ymin <= y <= ymax:
+                    depth[r, col] = floor_depth[r, col]
+                    rgb[r, col, 0] = floor_rgb[0]
+                    rgb[r, col, 1] = floor_rgb[1]
+                    rgb[r, col, 2] = floor_rgb[2]
+    return rgb, depth, objects
 
 
 class _FloorRays:

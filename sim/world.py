@@ -159,6 +159,12 @@ class SimWorld:
         """The scene object index drawn by pybullet body ``body_id``; -1 for anything else."""
         return self._body_to_object.get(body_id, -1)
 
+    @property
+    def segmentation_lut(self) -> npt.NDArray[np.int32]:
+        """``lut[body_id + 1]`` is the scene object index of pybullet body ``body_id`` (-1 for none;
+        ``lut[0]`` for pybullet's empty -1); bodies created after the world fall outside it."""
+        return self._segmentation_lut
+
     def segmentation_to_objects(self, seg: npt.NDArray[np.integer]) -> npt.NDArray[np.int32]:
         """Map a pybullet segmentation buffer (body ids, -1 empty) to scene object indices (-1 none)."""
         ids = np.asarray(seg, dtype=np.int64)

@@ -26,6 +26,7 @@ Positions are grid coordinates ``(row, col)`` in cells; lengths are in cells.
 
 from __future__ import annotations
 
+import itertools
 import logging
 from dataclasses import dataclass
 
@@ -259,21 +260,20 @@ class VisibilityGraph:
         # Pairs of surviving nodes whose segment crosses the change: visibility may have changed.
         cross_i, cross_j = self._crossing(boxes)
         # Pairs with a new node: new against every live node in range (new-new pairs once).
-        new_i: list[IntArray] = []
-        new_j: list[IntArray] = []
+        pair_i = np.zeros(0, dtype=np.int64)
+        pair_j = np.zeros(0, dtype=np.int64)
         live = np.flatnonzero(self.alive)
         if len(new_ids) and len(live) > 1:
             tree = cKDTree(self.pos[live])
             hits = tree.query_ball_point(self.pos[new_ids], self.max_edge_cells + _RANGE_SLACK)
-            for nid, near in zip(new_ids.tolist(), hits, strict=True):
-                others = live[np.asarray(near, dtype=np.int64)]
-                others = others[(others != nid) & (~is_new[others] | (others > nid))]
-                new_i.append(np.full(len(others), nid, dtype=np.int64))
-                new_j.append(others)
-        fresh_i, fresh_j = self._candidates(
-            np.concatenate(new_i) if new_i else np.zeros(0, dtype=np.int64),
-            np.concatenate(new_j) if new_j else np.zeros(0, dtype=np.int64),
-        )
+            # Every new node's neighbours in the order the tree lists them, new node by new node.
+            sizes = np.fromiter((len(near) for near in hits), dtype=np.int64, count=len(hits))
+            flat = np.fromiter(itertools.chain.from_iterable(hits), dtype=np.int64, count=int(sizes.sum()))
+            pair_i = np.repeat(new_ids, sizes)
+            pair_j = live[flat]
+            keep = (pair_j != pair_i) & (~is_new[pair_j] | (pair_j > pair_i))
+            pair_i, pair_j = pair_i[keep], pair_j[keep]
+        fresh_i, fresh_j = self._candidates(pair_i, pair_j)
         self._cand_i = np.concatenate([self._cand_i, fresh_i])
         self._cand_j = np.concatenate([self._cand_j, fresh_j])
         tested = self._link(costmap, cross_i, cross_j)

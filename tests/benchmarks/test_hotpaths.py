@@ -9,6 +9,7 @@ import numpy as np
 
 from benchmarks import hotpaths as bench
 from memory.types import Pose2D
+from sim.simulation import Simulation
 from sim.world import _nearest_signed_distance
 from skills.following import PathFollower, _arc_lengths, _clean_path, _point_at, _project
 from skills.planning.costmap import CellBox
@@ -21,6 +22,8 @@ def test_quick_run_records_are_identical_to_their_peers() -> None:
         "follower",
         "clearance",
         "path_clear",
+        "lidar",
+        "camera",
         "tangent",
         "crossing",
     ]
@@ -113,3 +116,31 @@ def test_tangent_and_crossing_match_numpy_on_random_graphs() -> None:
             boxes.append(CellBox(r0, r0 + int(rng.integers(1, 15)), c0, c0 + int(rng.integers(1, 15))))
         got, want = graph._crossing(boxes), bench.crossing_numpy(graph, boxes)
         assert got[0].tolist() == want[0].tolist() and got[1].tolist() == want[1].tolist()
+
+
+def test_lidar_scans_and_camera_frames_match_numpy_in_two_scenes() -> None:
+    """Scans from poses anywhere (inside bodies and off the map too) and frames seen from them."""
+    rng = np.random.default_rng(6)
+    for scene in ("factory", "apartment_1"):
+        with Simulation.create(scene, "spot") as sim:
+            lidar = sim.robot.lidar
+            poses = bench.random_poses(rng, sim, 120)
+            # Axis-aligned headings on a 0.1 m lattice: beams parallel to sides, exact ties.
+            poses += [
+                Pose2D(round(q.x, 1), round(q.y, 1), round(q.yaw / (math.pi / 2)) * math.pi / 2)
+                for q in poses[:60]
+            ]
+            for q in poses:
+                assert lidar._scan_analytic(q).tolist() == bench.scan_analytic_numpy(lidar, q).tolist()
+            for k, q in enumerate(poses[:100]):
+                cam = sim.robot.cameras[k % len(sim.robot.cameras)]
+                raw = bench.render_raw(cam, q)
+                assert bench.frames_equal(
+                    bench.finish_frame_compiled(cam, raw), bench.finish_frame_numpy(cam, raw)
+                )
+                frame = cam.render(q, 0.0)
+                eye = cam.optical_centre(q)
+                if cam.lens_clearance(eye) >= cam.spec.near_m:
+                    assert bench.frames_equal(
+                        (frame.rgb, frame.depth, frame.segmentation), bench.finish_frame_numpy(cam, raw)
+                    )
