@@ -70,6 +70,13 @@ class ApproachParams:
             above ``eye_height_m`` (the cameras' height, metres; None: unknown): on a vanity
             above the cameras, it is hidden by the vanity's edge from close by (a first aid kit
             seen at 2.6 m, not at 0.9 m).
+        view_band_m: ``(near, far)`` metres, or None: for an object above the cameras, look at it
+            from this band instead of ``min_distance_m``..``max_distance_m`` (to *view* it, not
+            to report it: the report stands within reach and need not see it, ConfirmTarget). From
+            closer, the edge of its support hides it; farther, it shrinks. With the spot cameras
+            (112 x 84 px, 0.6 m high) a first aid kit on a 1.0 m cabinet shows 0 px at 0.8 m, 19
+            at 1.0 m and 30-33 at 1.2-1.6 m, a welding helmet on a 1.0 m welder 0 px at 1.2 m and
+            42-55 at 1.4-2.0 m; a caption needs 30 (``sim.detector``).
     """
 
     min_distance_m: float = 0.5
@@ -83,10 +90,13 @@ class ApproachParams:
     preferred_distance_m: float = 0.9
     eye_height_m: float | None = None
     eye_margin_m: float = EYE_MARGIN_M
+    view_band_m: tuple[float, float] | None = None
 
     def __post_init__(self) -> None:
         if not 0.0 <= self.min_distance_m < self.max_distance_m:
             raise ValueError("need 0 <= min_distance_m < max_distance_m (metres)")
+        if self.view_band_m is not None and not 0.0 <= self.view_band_m[0] < self.view_band_m[1]:
+            raise ValueError(f"need 0 <= near < far in view_band_m (metres), got {self.view_band_m}")
         if self.clearance_m < 0.0 or self.sight_margin_m < 0.0 or self.support_radius_m < 0.0:
             raise ValueError(
                 "clearance_m, sight_margin_m and support_radius_m must be >= 0 m, "
@@ -154,7 +164,8 @@ def approach_point(
     known-free ``clearance_m`` around it and line of sight to the object, nearest the robot (for a
     raised object with a ``sighting``: nearest where it was seen from); cells within
     ``preferred_distance_m`` of the object are tried before the farther ones, unless the object
-    is above the cameras (``eye_height_m``).
+    is above the cameras (``eye_height_m``); such an object is looked at from ``view_band_m``
+    when that is set.
 
     A spot that sees the object past its footprint alone is preferred; only when there is none is
     the object's support (:func:`support_cells`, within ``support_radius_m``) looked over, from
@@ -164,10 +175,13 @@ def approach_point(
         The spot (cell centre, metres, map frame), or ``None`` when the map offers none yet.
     """
     p = params or ApproachParams()
+    raised = _above_the_eyes(sighting, p)
+    band = p.view_band_m if raised else None
+    near_m, far_m = band if band is not None else (p.min_distance_m, p.max_distance_m)
     h, w = state.shape
     oc = (object_xy[0] - origin[0]) / resolution
     orow = (object_xy[1] - origin[1]) / resolution
-    r_cells = int(np.ceil(p.max_distance_m / resolution)) + 1
+    r_cells = int(np.ceil(far_m / resolution)) + 1
     c0, c1 = max(0, int(oc) - r_cells), min(w, int(oc) + r_cells + 1)
     r0, r1 = max(0, int(orow) - r_cells), min(h, int(orow) + r_cells + 1)
     if c0 >= c1 or r0 >= r1:
@@ -176,7 +190,7 @@ def approach_point(
     xs = origin[0] + (cols + 0.5) * resolution
     ys = origin[1] + (rows + 0.5) * resolution
     dist = np.hypot(xs - object_xy[0], ys - object_xy[1])
-    ok = (dist >= p.min_distance_m) & (dist <= p.max_distance_m) & (state[rows, cols] == FREE)
+    ok = (dist >= near_m) & (dist <= far_m) & (state[rows, cols] == FREE)
     ok &= _clear(state, rows, cols, int(np.ceil(p.clearance_m / resolution)))
     if not ok.any():
         return None
@@ -191,7 +205,7 @@ def approach_point(
     # Spots within the preferred distance come first, each tier nearest the anchor first; not for
     # an object above the cameras (on a vanity: from close by, the vanity's edge hides it).
     rank = to_anchor
-    if not _above_the_eyes(sighting, p):
+    if not raised:
         rank = rank + np.where(dist > p.preferred_distance_m, _FAR_TIER_M, 0.0)
     target_rc = (int(np.clip(np.floor(orow), 0, h - 1)), int(np.clip(np.floor(oc), 0, w - 1)))
     ranked = np.argsort(np.where(ok, rank, np.inf), axis=None, kind="stable")[: int(ok.sum())]

@@ -200,6 +200,14 @@ def test_an_object_above_the_cameras_is_approached_from_where_it_was_seen_not_fr
     spot = approach_point(state, 0.1, (0.0, 0.0), kit, robot, low_eyes, seen)
     assert spot is not None and np.hypot(spot[0] - kit[0], spot[1] - kit[1]) > 0.9
     assert spot[0] < 1.25  # on the side it was seen from, as far out as the ring allows
+    # To view it rather than report it, a band farther out; the band leaves lower objects alone.
+    viewing = ApproachParams(clearance_m=0.2, eye_height_m=0.6, view_band_m=(1.2, 1.6))
+    view = approach_point(state, 0.1, (0.0, 0.0), kit, robot, viewing, seen)
+    assert view is not None and 1.2 <= np.hypot(view[0] - kit[0], view[1] - kit[1]) <= 1.6
+    low = approach_point(state, 0.1, (0.0, 0.0), kit, robot, viewing, Sighting((0.5, 2.1), 0.3))
+    assert low is not None and np.hypot(low[0] - kit[0], low[1] - kit[1]) <= 0.9
+    with pytest.raises(ValueError, match="view_band_m"):
+        ApproachParams(view_band_m=(1.6, 1.2))
     # With cameras above it (or the cameras' height unknown) the preferred distance comes first.
     high_eyes = ApproachParams(clearance_m=0.2, eye_height_m=1.2)
     for params in (high_eyes, ApproachParams(clearance_m=0.2)):

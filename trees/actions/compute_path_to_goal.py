@@ -2,18 +2,26 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import numpy.typing as npt
 from py_trees.common import Status
 
 from memory.occupancy import FREE
-from skills.approach import ApproachParams, approach_point
+from skills.approach import ApproachParams, Sighting, above_the_eyes, approach_point
 from trees.base import MissionBehaviour
 from trees.context import Goal, GoalSource, MissionContext, merge_updates, path_length
 
 PLANNER_CONSUMER = "planner"
 SNAP_TOLERANCE_M = 0.3
 """A frontier goal the planner had to move farther than this counts as a failed goal, metres."""
+INSTANCE_MATCH_M = 0.5
+"""An instance goal's object is the scene-graph node nearest it within this distance, metres."""
+VIEW_BAND_M = (1.2, 1.6)
+"""An instance point above the cameras is looked at from this far, metres
+(``ApproachParams.view_band_m``): a glimpse is to be seen close up; its support's edge hides it
+from nearer."""
 
 
 class ComputePathToGoal(MissionBehaviour):
@@ -68,20 +76,27 @@ class ComputePathToGoal(MissionBehaviour):
         return Status.SUCCESS
 
     def _destination(self, goal: Goal) -> npt.NDArray[np.float64]:
-        """Where to plan to: the goal itself, except for an instance point off the known free floor.
+        """Where to plan to: the goal itself, except for an instance point off the known free floor
+        or above the cameras.
 
         An instance point is where a detection's 3D centre lies: on a table top, on a shelf, or
         in unknown space under what the LiDAR saw. The robot is to look at it from near by, so
         the destination is a known-free spot with a line of sight to it
-        (:func:`skills.approach.approach_point`) when the map offers one. The goal on the
-        blackboard stays the point (its validity and retirement are judged there).
+        (:func:`skills.approach.approach_point`) when the map offers one, chosen from how the
+        cameras saw its node (:meth:`_sighting`): near where they saw it from, and for an object
+        above the cameras from ``VIEW_BAND_M`` away, where it shows enough pixels for a close-up
+        caption. The goal on the blackboard stays the point (its validity and retirement are
+        judged there).
         """
         goal_xy = np.asarray(goal.xy, dtype=np.float64)
         if goal.kind != GoalSource.INSTANCE:
             return goal_xy
         grid, pose = self.ctx.grid, self.ctx.pose
+        sighting = self._sighting(goal.xy)
+        raised = sighting is not None and above_the_eyes(sighting.object_z_m, self.ctx.eye_height_m)
         cell = grid.world_to_cell(goal_xy.reshape(1, 2))[0]
-        if bool(grid.in_bounds(cell.reshape(1, 2))[0]) and grid.state[cell[0], cell[1]] == FREE:
+        on_free_floor = bool(grid.in_bounds(cell.reshape(1, 2))[0]) and grid.state[cell[0], cell[1]] == FREE
+        if on_free_floor and not raised:  # a table above the LiDAR's band leaves its top free
             return goal_xy
         spot = approach_point(
             grid.state,
@@ -89,9 +104,32 @@ class ComputePathToGoal(MissionBehaviour):
             grid.origin,
             goal.xy,
             (pose.x, pose.y),
-            ApproachParams(clearance_m=self.ctx.robot_radius_m),
+            ApproachParams(
+                clearance_m=self.ctx.robot_radius_m,
+                eye_height_m=self.ctx.eye_height_m,
+                view_band_m=VIEW_BAND_M,
+            ),
+            sighting,
         )
         return goal_xy if spot is None else np.asarray(spot, dtype=np.float64)
+
+    def _sighting(self, goal_xy: tuple[float, float]) -> Sighting | None:
+        """How the cameras saw the object at the instance point ``goal_xy``: the best view's
+        position and the centre's height of the scene-graph object node nearest the point (within
+        ``INSTANCE_MATCH_M``, metres; the point merges the same detections the node does);
+        ``None`` without semantic memory or without such a node."""
+        semantic = self.ctx.semantic
+        if semantic is None:
+            return None
+        nodes = semantic.graph.objects()
+        if not nodes:
+            return None
+        distances = [math.hypot(n.centroid[0] - goal_xy[0], n.centroid[1] - goal_xy[1]) for n in nodes]
+        nearest = min(range(len(nodes)), key=distances.__getitem__)
+        if distances[nearest] > INSTANCE_MATCH_M:
+            return None
+        node = nodes[nearest]
+        return Sighting((node.best_pose.x, node.best_pose.y), node.centroid[2])
 
     def sync_planner(self) -> None:
         """Feed the planner every map update since the last plan (a full build the first time)."""

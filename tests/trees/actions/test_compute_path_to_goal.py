@@ -2,11 +2,18 @@ import numpy as np
 import py_trees
 from py_trees.common import Status
 
+from memory.images import ImageMemory
 from memory.occupancy import FREE, OCCUPIED, UNKNOWN, GridUpdate, OccupancyGrid
+from memory.scene_graph import SceneGraph
 from memory.types import Pose2D
-from trees.actions.compute_path_to_goal import ComputePathToGoal
+from skills.instances import Detection as InstanceDetection
+from skills.instances import InstancePool
+from skills.perception import Detection, DetectionRegion
+from skills.scoring import VLScoreBook
+from trees.actions.compute_path_to_goal import VIEW_BAND_M, ComputePathToGoal
 from trees.context import Goal, GoalSource
 from trees.fakes import StraightLinePlanner
+from trees.semantic import SemanticMemory
 
 
 def _update(changed: list[tuple[int, int]]) -> GridUpdate:
@@ -92,3 +99,42 @@ def test_an_instance_point_on_a_table_is_planned_to_a_spot_that_looks_at_it(make
         bb.set(ctx.keys.goal, goal)
         leaf.tick_once()
         assert planner.plans[-1][1] == goal.xy
+
+
+def test_an_instance_point_above_the_cameras_is_viewed_from_the_view_band(make_ctx) -> None:
+    # A helmet on a 1.0 m welder (centre 1.15 m): the 0.6 m cameras saw it from the west; from
+    # 1.1 m or closer the welder's edge hides it, so the destination lies in VIEW_BAND_M on the
+    # side it was seen from. With the cameras above it, the usual 0.9 m ring.
+    grid = OccupancyGrid((100, 100), 0.1)
+    grid.state[:] = FREE
+    grid.state[48:53, 48:53] = OCCUPIED  # the welder around (5.05, 5.05)
+    planner = StraightLinePlanner()
+    ctx = make_ctx(planner=planner, grid=grid, pose=Pose2D(5.0, 8.0, 0.0))
+    graph = SceneGraph()
+    region = DetectionRegion(0.0, 0.1, 0.8)
+    det = Detection("welding helmet", 0.8, (0, 0, 4, 4), 40, (5.05, 5.05, 1.15), 2.5, region, "front", 0.0)
+    graph.integrate([det], Pose2D(2.5, 5.0, 0.0))
+    pool = InstancePool()
+    pool.add([InstanceDetection(5.05, 5.05, 0.8, "welding helmet")], 0.0)  # as Perceive adds them
+    ctx.semantic = SemanticMemory(
+        None, graph, pool, VLScoreBook(grid.shape, grid.resolution, grid.origin), ImageMemory(None)
+    )
+    bb = py_trees.blackboard.Blackboard
+    bb.set(ctx.keys.goal, Goal((5.05, 5.05), GoalSource.INSTANCE))
+    leaf = ComputePathToGoal(ctx)
+    ctx.eye_height_m = 0.6
+    leaf.tick_once()
+    spot = np.array(planner.plans[-1][1])
+    near, far = VIEW_BAND_M
+    assert near <= np.hypot(*(spot - (5.05, 5.05))) <= far and spot[0] < 5.05  # the seen-from side
+    ctx.eye_height_m = 1.5
+    leaf.tick_once()
+    assert np.hypot(*(np.array(planner.plans[-1][1]) - (5.05, 5.05))) <= 0.9
+    # A table above the LiDAR's band leaves its top free on the map: the point above the cameras
+    # is still viewed from the band; with the cameras above it, the free point is the destination.
+    grid.state[48:53, 48:53] = FREE
+    leaf.tick_once()
+    assert planner.plans[-1][1] == (5.05, 5.05)
+    ctx.eye_height_m = 0.6
+    leaf.tick_once()
+    assert near <= np.hypot(*(np.array(planner.plans[-1][1]) - (5.05, 5.05))) <= far
