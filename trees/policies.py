@@ -44,6 +44,8 @@ class ClosestFrontierPolicy:
         delta_reached_m: frontier points nearer than this count as reached, metres.
     """
 
+    selects_instances = False
+
     def __init__(self, delta_reached_m: float = 1.0) -> None:
         self.delta_reached_m = delta_reached_m
 
@@ -82,6 +84,8 @@ class NeSyPolicy:
         self.scoring = scoring or ScoringParams()
         self.selector = GoalSelector(selection)
         self.selector.blacklist_store = blacklist
+        # vlnav-no-ibtp never chooses an instance point, so none may keep its exploration going.
+        self.selects_instances = self.selector.params.use_instances
 
     def __call__(self, pose: Pose2D, targets: FrontierTargets, blacklist: Blacklist, t: float) -> Goal | None:
         """Select among the active instance points and the frontier targets."""
@@ -111,6 +115,8 @@ class ValueMapPolicy:
         semantic: holds the value map.
         delta_reached_m: nearer frontier points count as reached, metres.
     """
+
+    selects_instances = False
 
     def __init__(self, semantic: SemanticMemory, delta_reached_m: float = 1.0) -> None:
         if semantic.value_map is None:

@@ -124,7 +124,9 @@ def test_a_budget_that_runs_out_mid_subtask_preempts_it(folder: Path) -> None:
     assert ended["event"] == "subtask_ended" and ended["kind"] == "go_to"
     assert ended["reason"] == "the time budget of its targets ran out"
     swaps = [e["new"] for e in log[given_up:] if e["event"] == "subtree_swapped"]
-    assert swaps[-1] == "Explore:mug"  # later plans are compiled without the given-up target
+    # Later plans are compiled without the given-up target.
+    explores = [name for name in swaps if name.startswith("Explore:")]
+    assert explores and set(explores) == {"Explore:mug"}
     assert not any(e["event"] == "target_reported" for e in log)
     assert record.extra["outcome"] == "timed_out" and not record.success
     # Without the keep-out zone of the other test the robot takes the short way, across the rug.

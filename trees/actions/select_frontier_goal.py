@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from typing import Protocol
 
 from py_trees.common import Status
 
@@ -12,8 +12,20 @@ from skills.selection import Blacklist
 from trees.base import MissionBehaviour
 from trees.context import Goal, MissionContext
 
-FrontierPolicy = Callable[[Pose2D, FrontierTargets, Blacklist, float], Goal | None]
-"""``policy(pose, targets, blacklist, t) -> Goal | None``: pick a target the blacklist allows."""
+
+class FrontierPolicy(Protocol):
+    """``policy(pose, targets, blacklist, t) -> Goal | None``: pick a target the blacklist allows.
+
+    ``selects_instances`` says whether the policy may also choose instance-based target points
+    (the semantic memory's); exploration is exhausted only when nothing the policy can choose
+    is left (:class:`trees.conditions.is_exploration_complete.IsExplorationComplete`).
+    """
+
+    selects_instances: bool
+
+    def __call__(self, pose: Pose2D, targets: FrontierTargets, blacklist: Blacklist, t: float) -> Goal | None:
+        """The goal to explore next (map frame), or None when nothing is selectable."""
+        ...
 
 
 class SelectFrontierGoal(MissionBehaviour):
@@ -30,10 +42,11 @@ class SelectFrontierGoal(MissionBehaviour):
         """Run the policy once per activation."""
         targets: FrontierTargets | None = self.read(self.ctx.keys.frontier_targets)
         now = self.ctx.clock.now()
-        if targets is None or len(targets.points_xy) == 0:
+        if targets is None:
             self.clear(self.ctx.keys.goal)
-            self.feedback_message = "no frontier targets"
+            self.feedback_message = "no frontier map yet"
             return Status.FAILURE
+        # Even with no frontier target left the policy is asked: it may choose an instance point.
         goal = self.policy(self.ctx.pose, targets, self.ctx.blacklist, now)
         if goal is None:
             self.clear(self.ctx.keys.goal)

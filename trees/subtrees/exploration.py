@@ -83,12 +83,13 @@ def build_search(
         [?] Explore:<targets>
             IsCandidateFound
             [→] ExploreOn
-                [◇] NotExhausted (Inverter)  IsExplorationComplete (frontiers and instance points)
+                [◇] NotExhausted (Inverter)  IsExplorationComplete (frontiers, and instance points
+                                             when the policy selects them)
                 [◇] KeepExploring            ExploreStep ... (with the stuck recovery, ``recovery``)
     """
     label = ", ".join(t.name for t in targets) or "anything"
     not_exhausted = py_trees.decorators.Inverter(
-        "NotExhausted", IsExplorationComplete(ctx, include_instances=True)
+        "NotExhausted", IsExplorationComplete(ctx, include_instances=policy.selects_instances)
     )
     explore_on = py_trees.composites.Sequence(
         "ExploreOn",

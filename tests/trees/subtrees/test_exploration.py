@@ -5,14 +5,23 @@ import py_trees
 import pytest
 from py_trees.common import Status
 
+from memory.images import ImageMemory
 from memory.occupancy import FREE, OCCUPIED, UNKNOWN, GridUpdate, OccupancyGrid
+from memory.scene_graph import SceneGraph
 from memory.types import Pose2D
 from skills.following import FollowerParams
+from skills.frontiers import FrontierTargets
+from skills.instances import Detection as InstanceDetection
+from skills.instances import InstancePool
+from skills.scoring import VLScoreBook
+from skills.selection import SelectionParams
 from trees.actions.back_off_and_rotate import BackOffAndRotateParams
 from trees.actions.follow_path import FollowPathParams
+from trees.context import GoalSource
 from trees.contract import check_blackboard_contract
-from trees.policies import ClosestFrontierPolicy
-from trees.subtrees.exploration import build_exploration
+from trees.policies import ClosestFrontierPolicy, NeSyPolicy
+from trees.semantic import SemanticMemory
+from trees.subtrees.exploration import build_exploration, build_search
 from trees.subtrees.recovery import RecoveryParams
 
 
@@ -140,3 +149,56 @@ def test_a_path_blocked_on_the_map_is_not_a_stuck_robot(make_ctx) -> None:
     assert rows == ["R- R 1"] * 2 + ["F- F 1"] * 2 + ["R- R 2"] * 7 + ["S- S 2"]
     assert ctx.robot.motions == [] and ctx.robot.stops == 1
     assert "stuck_recovery" not in [name for name, _ in events]
+
+
+# ------------------------------------------------------------------- exhaustion and the policy
+
+
+def _searching_with_one_instance_point(make_ctx, policy_for):
+    """A fully known free map (no frontier left) and one active instance point 5 m away."""
+    ctx = make_ctx()
+    semantic = SemanticMemory(
+        None,
+        SceneGraph(),
+        InstancePool(),
+        VLScoreBook(ctx.grid.shape, ctx.grid.resolution, ctx.grid.origin),
+        ImageMemory(None),
+    )
+    semantic.instances.add([InstanceDetection(6.0, 1.0, 0.6, "umbrella")], 0.0)
+    ctx.semantic = semantic
+    py_trees.blackboard.Blackboard.set(
+        ctx.keys.frontier_targets,
+        FrontierTargets(np.zeros((0, 2)), np.zeros(0, np.int64), np.zeros(0, np.int64)),
+    )
+    root = build_search(ctx, policy_for(ctx), [])
+    root.tick_once()
+    return root
+
+
+def test_a_policy_that_never_selects_instance_points_is_exhausted_without_frontiers(make_ctx) -> None:
+    # The frontier baseline ignores instance points: waiting on one would idle until the time limit.
+    root = _searching_with_one_instance_point(make_ctx, lambda ctx: ClosestFrontierPolicy())
+    assert root.status == Status.FAILURE
+    exhausted = next(n for n in root.iterate() if n.name == "IsExplorationComplete")
+    assert exhausted.feedback_message == "0 open targets"
+
+
+def test_a_policy_that_selects_instance_points_explores_on_to_one(make_ctx) -> None:
+    def nesy(ctx):
+        return NeSyPolicy(ctx.grid, ctx.semantic, ctx.blacklist)
+
+    root = _searching_with_one_instance_point(make_ctx, nesy)
+    assert root.status == Status.RUNNING
+    select = next(n for n in root.iterate() if n.name == "SelectFrontierGoal")
+    goal = py_trees.blackboard.Blackboard.get(select.ctx.keys.goal)
+    assert goal.kind == GoalSource.INSTANCE and goal.xy == (6.0, 1.0)
+
+
+def test_the_no_ibtp_ablation_is_exhausted_like_the_baselines(make_ctx) -> None:
+    def no_ibtp(ctx):
+        return NeSyPolicy(
+            ctx.grid, ctx.semantic, ctx.blacklist, selection=SelectionParams(use_instances=False)
+        )
+
+    root = _searching_with_one_instance_point(make_ctx, no_ibtp)
+    assert root.status == Status.FAILURE
