@@ -513,7 +513,12 @@ class EmbeddedReasoner:
                 # What the objects are for decides: a stated purpose ("I'd like to blend some fruit")
                 # with the gist, else the gist alone ("my shirt is badly wrinkled" -> press wrinkles).
                 query = _mean_row(np.vstack([gist, purpose_vectors[0]]))[0] if len(purpose_vectors) else gist
-                name_scores = np.maximum(name_scores - self.params.name_discount, self._use_scores(query))
+                uses = self._use_scores(query)
+                if len(purpose_vectors):
+                    # A purpose may only be a deadline ("I have to leave in ten minutes"): the gist
+                    # alone ("my shirt is all creased" -> press wrinkles) counts as well.
+                    uses = np.maximum(uses, self._use_scores(gist))
+                name_scores = np.maximum(name_scores - self.params.name_discount, uses)
                 self._ground_unknown_concept(parsed, name_scores, single, grounding)
         if not grounding.targets:
             # Nothing asked for and nothing retrieved ("the wifi router needs a reboot"): the object

@@ -426,6 +426,17 @@ def test_a_situation_without_a_purpose_is_matched_against_uses(reasoner: Embedde
     assert _names(plan) == {"iron"}
 
 
+def test_a_purpose_that_is_only_a_deadline_does_not_outweigh_the_situation(
+    reasoner: EmbeddedReasoner,
+) -> None:
+    # "to leave in ten minutes" parses as a purpose; blended with the situation it made a towel
+    # (for a quick wash) the best use. The situation alone counts too: creases -> an iron.
+    parsed = reasoner.parser.parse("My shirt is all creased and I have to leave in ten minutes.")
+    assert parsed.purposes == ("to leave in ten minutes",)
+    plan = reasoner.decompose("My shirt is all creased and I have to leave in ten minutes.", EMPTY)
+    assert _names(plan) == {"iron"}
+
+
 @pytest.mark.parametrize(
     "instruction",
     ["Where did I leave the stapler?", "Is the stapler in the kitchen?", "Do we have a stapler?"],
