@@ -117,6 +117,10 @@ class EmbeddedReasonerParams:
             instruction, while another context reaches ``cue_sense_rival``, is the cue word in another
             sense ("the toddler's nose keeps *running*" is no run) and stays inactive.
         cue_sense_rival: see ``cue_sense_floor``.
+        stranded_preposition_bonus: cosine units added, for a request that ends on its verb's
+            preposition ("something to write *with*", "somewhere to sit *on*"), to the objects
+            whose use says that verb with that preposition ("pen: write with ink"); MiniLM hears
+            "write with" and "write in" (a notebook) alike.
     """
 
     context_threshold: float = 0.55
@@ -146,6 +150,11 @@ class EmbeddedReasonerParams:
     quoted_context_margin: float = 0.20
     cue_sense_floor: float = 0.25
     cue_sense_rival: float = 0.45
+    stranded_preposition_bonus: float = 0.05
+
+
+_STRANDED_PREPOSITIONS = frozenset({"with", "on", "in", "into", "onto", "under", "from"})
+"""Prepositions a "something to VERB ..." request can end on, naming how the object serves."""
 
 
 @dataclass(frozen=True)
@@ -244,6 +253,12 @@ class EmbeddedReasoner:
         self._context_index = np.asarray(self._context_rows)
         self._surface_index = np.asarray(self._surface_rows)
         self._name_index = {name: index for index, name in enumerate(vocabulary.names)}
+        # Each use's words and their stems (``_stranded_preposition_bonus``).
+        self._use_words = {
+            self._name_index[name]: (words, [stem(word) for word in words])
+            for name in used
+            for words in [tokenize(self.knowledge.uses[name])]
+        }
         self._lexical = LexicalIndex(self.knowledge)
         self._cues = CueIndex(self.knowledge.contexts)
         # What the knowledge base says each object is (any context): implied by naming it.
@@ -568,6 +583,23 @@ class EmbeddedReasoner:
         lexical = np.minimum(self._lexical.scores(terms, verb_terms, patients), params.lexical_cap)
         return params.lexical_weight * lexical
 
+    def _stranded_preposition_bonus(self, request: str) -> npt.NDArray[np.float64]:
+        """Per vocabulary name: ``stranded_preposition_bonus`` where the object's use has the verb
+        and preposition a request ends on ("something to write with" -> "pen: write with ink"),
+        the preposition right after the verb or ending the use ("notebook: write notes in")."""
+        bonus = np.zeros(len(self.knowledge.vocabulary.names), dtype=np.float64)
+        words = tokenize(request)
+        if len(words) < 3 or words[-1] not in _STRANDED_PREPOSITIONS or words[-3] != "to":
+            return bonus
+        verb, preposition = stem(words[-2]), words[-1]
+        for index, (use_words, stems) in self._use_words.items():
+            if verb not in stems:
+                continue
+            after = stems.index(verb) + 1
+            if (after < len(use_words) and use_words[after] == preposition) or use_words[-1] == preposition:
+                bonus[index] = self.params.stranded_preposition_bonus
+        return bonus
+
     def _choose_in_category(
         self,
         item: ItemRequest,
@@ -625,6 +657,7 @@ class EmbeddedReasoner:
     ) -> None:
         """A "something to X" request: the object whose name or use fits X best (active context first)."""
         bonus = self._lexical_bonus(parsed, plain_words(item.description))
+        bonus = bonus + self._stranded_preposition_bonus(item.description)
         scores = self._without_incidental(self._use_scores(query, bonus), parsed)
         for target in grounding.targets:
             if target.name in self._name_index:

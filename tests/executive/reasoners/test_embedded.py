@@ -426,6 +426,22 @@ def test_a_situation_without_a_purpose_is_matched_against_uses(reasoner: Embedde
     assert _names(plan) == {"iron"}
 
 
+def test_a_request_ending_on_its_preposition_favours_the_use_with_that_preposition(
+    reasoner: EmbeddedReasoner,
+) -> None:
+    index = reasoner._name_index
+    weight = reasoner.params.stranded_preposition_bonus
+    write_with = reasoner._stranded_preposition_bonus("something to write with")
+    assert write_with[index["pen"]] == weight  # "write with ink"
+    assert write_with[index["notebook"]] == 0.0  # "write notes in"
+    write_in = reasoner._stranded_preposition_bonus("something to write in")
+    assert write_in[index["notebook"]] == weight and write_in[index["pen"]] == 0.0
+    assert not reasoner._stranded_preposition_bonus("something to write a letter").any()
+    # MiniLM alone ranks the new colleague's notebook above the pen for "nothing to write with".
+    plan = reasoner.decompose("A new colleague starts tomorrow and her desk has nothing to write with.", EMPTY)
+    assert _names(plan) == {"pen"}
+
+
 def test_a_purpose_that_is_only_a_deadline_does_not_outweigh_the_situation(
     reasoner: EmbeddedReasoner,
 ) -> None:
