@@ -147,6 +147,27 @@ def above_the_eyes(object_z_m: float, eye_height_m: float | None, margin_m: floa
     return eye_height_m is not None and object_z_m > eye_height_m + margin_m
 
 
+VIEW_BAND_SLOPE = (2.1, 2.6)
+"""A view band's ``(near, far)`` ends per metre of the object centre's rise above the cameras
+(:func:`view_band_for`), read from ``python -m sim.view_calibration`` (synthetic supports, spot
+cameras): with the centre 0.6-0.7 m above the cameras 61 % of the objects a caption can be had of
+show 30 px at 1.2 m and 98 % at 1.4 m; 0.7-0.9 m above, 10 % at 1.2 m and 97 % at 1.6 m."""
+
+
+def view_band_for(
+    object_z_m: float,
+    eye_height_m: float,
+    floor_m: tuple[float, float],
+    slope: tuple[float, float] = VIEW_BAND_SLOPE,
+) -> tuple[float, float]:
+    """The ``(near, far)`` distances (metres) to view an object from whose centre is
+    ``object_z_m`` above the floor with the cameras ``eye_height_m`` up: ``slope`` times the rise,
+    never nearer than ``floor_m``. The higher its support's edge above the cameras, the farther
+    out it stops hiding the object."""
+    rise = max(0.0, object_z_m - eye_height_m)
+    return (max(floor_m[0], slope[0] * rise), max(floor_m[1], slope[1] * rise))
+
+
 def _above_the_eyes(sighting: Sighting | None, p: ApproachParams) -> bool:
     return sighting is not None and above_the_eyes(sighting.object_z_m, p.eye_height_m, p.eye_margin_m)
 

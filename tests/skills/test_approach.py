@@ -10,6 +10,7 @@ from skills.approach import (
     may_look_over_support,
     on_seen_side,
     support_cells,
+    view_band_for,
     without_support,
 )
 
@@ -213,3 +214,14 @@ def test_an_object_above_the_cameras_is_approached_from_where_it_was_seen_not_fr
     for params in (high_eyes, ApproachParams(clearance_m=0.2)):
         near = approach_point(state, 0.1, (0.0, 0.0), kit, robot, params, seen)
         assert near is not None and np.hypot(near[0] - kit[0], near[1] - kit[1]) <= 0.9
+
+
+def test_the_view_band_grows_with_the_rise_above_the_cameras_from_its_floor() -> None:
+    floor = (1.2, 1.6)
+    # A kit on a 1.0 m cabinet (centre 1.06 m, 0.46 m above 0.6 m cameras): the floor band.
+    assert view_band_for(1.06, 0.6, floor) == floor
+    # A drill on a 1.2 m shelf (0.71 m above): 2.1 and 2.6 times the rise.
+    near, far = view_band_for(1.31, 0.6, floor)
+    assert near == pytest.approx(2.1 * 0.71) and far == pytest.approx(2.6 * 0.71)
+    assert view_band_for(0.4, 0.6, floor) == floor  # below the cameras: no rise
+    assert view_band_for(1.31, 0.6, floor, slope=(1.0, 1.0)) == floor

@@ -9,7 +9,7 @@ import numpy.typing as npt
 from py_trees.common import Status
 
 from memory.occupancy import FREE
-from skills.approach import ApproachParams, Sighting, above_the_eyes, approach_point
+from skills.approach import ApproachParams, Sighting, above_the_eyes, approach_point, view_band_for
 from trees.base import MissionBehaviour
 from trees.context import Goal, GoalSource, MissionContext, merge_updates, path_length
 
@@ -19,9 +19,9 @@ SNAP_TOLERANCE_M = 0.3
 INSTANCE_MATCH_M = 0.5
 """An instance goal's object is the scene-graph node nearest it within this distance, metres."""
 VIEW_BAND_M = (1.2, 1.6)
-"""An instance point above the cameras is looked at from this far, metres
-(``ApproachParams.view_band_m``): a glimpse is to be seen close up; its support's edge hides it
-from nearer."""
+"""An instance point above the cameras is looked at from at least this far, metres
+(``ApproachParams.view_band_m``; farther the higher it is, ``skills.approach.view_band_for``): a
+glimpse is to be seen close up; its support's edge hides it from nearer."""
 
 
 class ComputePathToGoal(MissionBehaviour):
@@ -84,7 +84,8 @@ class ComputePathToGoal(MissionBehaviour):
         the destination is a known-free spot with a line of sight to it
         (:func:`skills.approach.approach_point`) when the map offers one, chosen from how the
         cameras saw its node (:meth:`_sighting`): near where they saw it from, and for an object
-        above the cameras from ``VIEW_BAND_M`` away, where it shows enough pixels for a close-up
+        above the cameras from ``VIEW_BAND_M`` away or farther the higher it is
+        (:func:`skills.approach.view_band_for`), where it shows enough pixels for a close-up
         caption. The goal on the blackboard stays the point (its validity and retirement are
         judged there).
         """
@@ -98,6 +99,10 @@ class ComputePathToGoal(MissionBehaviour):
         on_free_floor = bool(grid.in_bounds(cell.reshape(1, 2))[0]) and grid.state[cell[0], cell[1]] == FREE
         if on_free_floor and not raised:  # a table above the LiDAR's band leaves its top free
             return goal_xy
+        eye = self.ctx.eye_height_m
+        band = VIEW_BAND_M
+        if raised and sighting is not None and eye is not None:
+            band = view_band_for(sighting.object_z_m, eye, VIEW_BAND_M)
         spot = approach_point(
             grid.state,
             grid.resolution,
@@ -107,7 +112,7 @@ class ComputePathToGoal(MissionBehaviour):
             ApproachParams(
                 clearance_m=self.ctx.robot_radius_m,
                 eye_height_m=self.ctx.eye_height_m,
-                view_band_m=VIEW_BAND_M,
+                view_band_m=band,
             ),
             sighting,
         )

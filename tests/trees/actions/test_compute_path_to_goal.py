@@ -6,6 +6,7 @@ from memory.images import ImageMemory
 from memory.occupancy import FREE, OCCUPIED, UNKNOWN, GridUpdate, OccupancyGrid
 from memory.scene_graph import SceneGraph
 from memory.types import Pose2D
+from skills.approach import view_band_for
 from skills.instances import Detection as InstanceDetection
 from skills.instances import InstancePool
 from skills.perception import Detection, DetectionRegion
@@ -138,3 +139,28 @@ def test_an_instance_point_above_the_cameras_is_viewed_from_the_view_band(make_c
     ctx.eye_height_m = 0.6
     leaf.tick_once()
     assert near <= np.hypot(*(np.array(planner.plans[-1][1]) - (5.05, 5.05))) <= far
+
+
+def test_the_higher_an_instance_point_above_the_cameras_the_farther_it_is_viewed_from(make_ctx) -> None:
+    # A drill on a 1.2 m shelf (centre 1.31 m, 0.71 m above the 0.6 m cameras): VIEW_BAND_M's
+    # 1.2 m is too near (sim.view_calibration), so its band is 2.1-2.6 times the rise out.
+    grid = OccupancyGrid((100, 100), 0.1)
+    grid.state[:] = FREE
+    grid.state[48:53, 48:53] = OCCUPIED  # the shelf around (5.05, 5.05)
+    planner = StraightLinePlanner()
+    ctx = make_ctx(planner=planner, grid=grid, pose=Pose2D(5.0, 8.0, 0.0))
+    graph = SceneGraph()
+    region = DetectionRegion(0.0, 0.1, 0.8)
+    det = Detection("power drill", 0.8, (0, 0, 4, 4), 40, (5.05, 5.05, 1.31), 1.3, region, "front", 0.0)
+    graph.integrate([det], Pose2D(3.75, 5.05, 0.0))  # glimpsed from 1.3 m, where the edge hid most of it
+    pool = InstancePool()
+    pool.add([InstanceDetection(5.05, 5.05, 0.8, "power drill")], 0.0)
+    ctx.semantic = SemanticMemory(
+        None, graph, pool, VLScoreBook(grid.shape, grid.resolution, grid.origin), ImageMemory(None)
+    )
+    py_trees.blackboard.Blackboard.set(ctx.keys.goal, Goal((5.05, 5.05), GoalSource.INSTANCE))
+    ctx.eye_height_m = 0.6
+    ComputePathToGoal(ctx).tick_once()
+    distance = float(np.hypot(*(np.array(planner.plans[-1][1]) - (5.05, 5.05))))
+    near, far = view_band_for(1.31, 0.6, VIEW_BAND_M)
+    assert near > VIEW_BAND_M[0] and near <= distance <= far
