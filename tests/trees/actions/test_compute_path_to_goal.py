@@ -102,26 +102,33 @@ def test_an_instance_point_on_a_table_is_planned_to_a_spot_that_looks_at_it(make
         assert planner.plans[-1][1] == goal.xy
 
 
-def test_an_instance_point_above_the_cameras_is_viewed_from_the_view_band(make_ctx) -> None:
-    # A helmet on a 1.0 m welder (centre 1.15 m): the 0.6 m cameras saw it from the west; from
-    # 1.1 m or closer the welder's edge hides it, so the destination lies in VIEW_BAND_M on the
-    # side it was seen from. With the cameras above it, the usual 0.9 m ring.
+def _raised_instance_goal(make_ctx, label, centre_z_m, seen_from):
+    """An instance goal at (5.05, 5.05) on a 0.5 m support block, its node's centre ``centre_z_m``
+    high, seen from ``seen_from``; the robot at (5, 8) on an otherwise free 10 m map."""
     grid = OccupancyGrid((100, 100), 0.1)
     grid.state[:] = FREE
-    grid.state[48:53, 48:53] = OCCUPIED  # the welder around (5.05, 5.05)
+    grid.state[48:53, 48:53] = OCCUPIED  # the support around (5.05, 5.05)
     planner = StraightLinePlanner()
     ctx = make_ctx(planner=planner, grid=grid, pose=Pose2D(5.0, 8.0, 0.0))
     graph = SceneGraph()
     region = DetectionRegion(0.0, 0.1, 0.8)
-    det = Detection("welding helmet", 0.8, (0, 0, 4, 4), 40, (5.05, 5.05, 1.15), 2.5, region, "front", 0.0)
-    graph.integrate([det], Pose2D(2.5, 5.0, 0.0))
+    distance = float(np.hypot(5.05 - seen_from.x, 5.05 - seen_from.y))
+    det = Detection(label, 0.8, (0, 0, 4, 4), 40, (5.05, 5.05, centre_z_m), distance, region, "front", 0.0)
+    graph.integrate([det], seen_from)
     pool = InstancePool()
-    pool.add([InstanceDetection(5.05, 5.05, 0.8, "welding helmet")], 0.0)  # as Perceive adds them
+    pool.add([InstanceDetection(5.05, 5.05, 0.8, label)], 0.0)  # as Perceive adds them
     ctx.semantic = SemanticMemory(
         None, graph, pool, VLScoreBook(grid.shape, grid.resolution, grid.origin), ImageMemory(None)
     )
-    bb = py_trees.blackboard.Blackboard
-    bb.set(ctx.keys.goal, Goal((5.05, 5.05), GoalSource.INSTANCE))
+    py_trees.blackboard.Blackboard.set(ctx.keys.goal, Goal((5.05, 5.05), GoalSource.INSTANCE))
+    return ctx, grid, planner
+
+
+def test_an_instance_point_above_the_cameras_is_viewed_from_the_view_band(make_ctx) -> None:
+    # A helmet on a 1.0 m welder (centre 1.15 m): the 0.6 m cameras saw it from the west; from
+    # 1.1 m or closer the welder's edge hides it, so the destination lies in VIEW_BAND_M on the
+    # side it was seen from. With the cameras above it, the usual 0.9 m ring.
+    ctx, grid, planner = _raised_instance_goal(make_ctx, "welding helmet", 1.15, Pose2D(2.5, 5.0, 0.0))
     leaf = ComputePathToGoal(ctx)
     ctx.eye_height_m = 0.6
     leaf.tick_once()
@@ -144,21 +151,8 @@ def test_an_instance_point_above_the_cameras_is_viewed_from_the_view_band(make_c
 def test_the_higher_an_instance_point_above_the_cameras_the_farther_it_is_viewed_from(make_ctx) -> None:
     # A drill on a 1.2 m shelf (centre 1.31 m, 0.71 m above the 0.6 m cameras): VIEW_BAND_M's
     # 1.2 m is too near (sim.view_calibration), so its band is 2.1-2.6 times the rise out.
-    grid = OccupancyGrid((100, 100), 0.1)
-    grid.state[:] = FREE
-    grid.state[48:53, 48:53] = OCCUPIED  # the shelf around (5.05, 5.05)
-    planner = StraightLinePlanner()
-    ctx = make_ctx(planner=planner, grid=grid, pose=Pose2D(5.0, 8.0, 0.0))
-    graph = SceneGraph()
-    region = DetectionRegion(0.0, 0.1, 0.8)
-    det = Detection("power drill", 0.8, (0, 0, 4, 4), 40, (5.05, 5.05, 1.31), 1.3, region, "front", 0.0)
-    graph.integrate([det], Pose2D(3.75, 5.05, 0.0))  # glimpsed from 1.3 m, where the edge hid most of it
-    pool = InstancePool()
-    pool.add([InstanceDetection(5.05, 5.05, 0.8, "power drill")], 0.0)
-    ctx.semantic = SemanticMemory(
-        None, graph, pool, VLScoreBook(grid.shape, grid.resolution, grid.origin), ImageMemory(None)
-    )
-    py_trees.blackboard.Blackboard.set(ctx.keys.goal, Goal((5.05, 5.05), GoalSource.INSTANCE))
+    # Glimpsed from 1.3 m, where the shelf's edge hid most of it.
+    ctx, _, planner = _raised_instance_goal(make_ctx, "power drill", 1.31, Pose2D(3.75, 5.05, 0.0))
     ctx.eye_height_m = 0.6
     ComputePathToGoal(ctx).tick_once()
     distance = float(np.hypot(*(np.array(planner.plans[-1][1]) - (5.05, 5.05))))
