@@ -31,7 +31,7 @@ import pybullet
 
 from memory.types import CameraFrame, CameraIntrinsics, LaserScan, Pose2D
 from sim.profiles import CameraSpec, LidarSpec
-from sim.world import FLOOR_COLOR, GROUP_STATIC, SimWorld
+from sim.world import FLOOR_COLOR, GROUP_STATIC, SimWorld, footprint_signed_distance
 
 # Corners of the unit square in a rectangle's own frame, scaled by its half-widths.
 _CORNER_SIGNS = np.array([[1.0, 1.0], [1.0, -1.0], [-1.0, 1.0], [-1.0, -1.0]])
@@ -398,10 +398,7 @@ def _nearest_prism(
     floor plane combined with the height gap, the same float arithmetic per body."""
     best = np.inf
     for k in range(centre.shape[0]):
-        rx, ry = x - centre[k, 0], y - centre[k, 1]
-        qx = abs(cos[k] * rx + sin[k] * ry) - half[k, 0]
-        qy = abs(-sin[k] * rx + cos[k] * ry) - half[k, 1]
-        flat = np.hypot(max(qx, 0.0), max(qy, 0.0)) + min(max(qx, qy), 0.0)
+        flat = footprint_signed_distance(centre, half, cos, sin, k, x, y)
         gap = max(max(z_min[k] - z, z - z_max[k]), 0.0)
         d = flat if (flat < 0.0 and gap == 0.0) else np.hypot(max(flat, 0.0), gap)
         if d < best:

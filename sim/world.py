@@ -302,15 +302,30 @@ def _nearest_signed_distance(
     for k in range(centre.shape[0]):
         if not (every or z_min[k] < body_top_m):
             continue
-        rx, ry = x - centre[k, 0], y - centre[k, 1]
-        qx = abs(cos[k] * rx + sin[k] * ry) - half[k, 0]
-        qy = abs(-sin[k] * rx + cos[k] * ry) - half[k, 1]
-        outside = np.hypot(max(qx, 0.0), max(qy, 0.0))
-        inside = min(max(qx, qy), 0.0)
-        d = outside + inside
+        d = footprint_signed_distance(centre, half, cos, sin, k, x, y)
         if d < best:
             best = d
     return best
+
+
+@numba.njit(cache=True)
+def footprint_signed_distance(
+    centre: npt.NDArray[np.float64],
+    half: npt.NDArray[np.float64],
+    cos: npt.NDArray[np.float64],
+    sin: npt.NDArray[np.float64],
+    k: int,
+    x: float,
+    y: float,
+) -> float:  # pragma: no cover - compiled
+    """Signed distance (metres, map frame) from ``(x, y)`` to rectangle ``k``, negative inside:
+    :meth:`Footprints.signed_distance` for one rectangle, the same float arithmetic."""
+    rx, ry = x - centre[k, 0], y - centre[k, 1]
+    qx = abs(cos[k] * rx + sin[k] * ry) - half[k, 0]
+    qy = abs(-sin[k] * rx + cos[k] * ry) - half[k, 1]
+    outside: float = np.hypot(max(qx, 0.0), max(qy, 0.0))
+    inside = min(max(qx, qy), 0.0)
+    return outside + inside
 
 
 def _footprints(scene: Scene) -> Footprints:
