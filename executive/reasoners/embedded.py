@@ -663,8 +663,8 @@ class EmbeddedReasoner:
             if target.name in self._name_index:
                 scores[self._name_index[target.name]] = -1.0
         best = int(np.argmax(scores))
-        if active:
-            context = active[0].context
+        context = self._serving_context(active, scores)
+        if context is not None:
             options = [obj for obj in context.objects if scores[self._name_index[obj.name]] > -1.0]
             if options:
                 obj = max(options, key=lambda option: float(scores[self._name_index[option.name]]))
@@ -688,6 +688,20 @@ class EmbeddedReasoner:
             parsed.room_hint,
             f"{item.description!r} -> {name} (use match {float(scores[best]):.2f})",
         )
+
+    def _serving_context(self, active: list[ContextMatch], scores: npt.NDArray[np.float64]) -> Context | None:
+        """The context that answers a "something to X" request: the first active one with an object
+        that fits X (``scores`` at least ``poor_fit_threshold``), else the first active one; None
+        when none is active. "A hiker is overdue on the trails ... to call the other rangers":
+        hiking (cue "trail") has nothing to call with, search and rescue has the radio."""
+        for match in active:
+            fits = [
+                float(scores[self._name_index[obj.name]]) >= self.params.poor_fit_threshold
+                for obj in match.context.objects
+            ]
+            if any(fits):
+                return match.context
+        return active[0].context if active else None
 
     def _is_incidental(self, name: str, parsed: ParsedInstruction) -> bool:
         heads = {mentioned.split()[-1] for mentioned in parsed.incidental}

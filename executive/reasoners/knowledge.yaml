@@ -2513,6 +2513,17 @@ contexts:
       - {name: whistle, is_a: [whistle]}
       - {name: flashlight, is_a: [light, lamp, torch], default: false}
 
+  - name: search and rescue
+    cues: [search and rescue, search party, rescue team, missing hiker, lost hiker, missing person, hiker is overdue, overdue on the trail, overdue on the trails, went missing on the trail, has not come back from the hike]
+    phrases:
+      - "a hiker went missing in the mountains and the rangers are organising a search"
+      - "someone is lost somewhere on the trails and we have to coordinate the search teams"
+    objects:
+      - {name: radio, is_a: [radio, walkie-talkie]}
+      - {name: map, is_a: [map]}
+      - {name: flashlight, is_a: [light, lamp, torch], default: false}
+      - {name: whistle, is_a: [whistle], default: false}
+
   - name: chemical handling
     cues: [chemical spill, hazardous, toxic fumes, fumes, chemicals, corrosive, solvent]
     phrases:

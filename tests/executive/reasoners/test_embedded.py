@@ -770,3 +770,29 @@ def test_a_tea_party_is_no_birthday(reasoner: EmbeddedReasoner) -> None:
 def test_a_lack_is_served_by_the_context_object_that_fills_it(reasoner: EmbeddedReasoner) -> None:
     plan = reasoner.decompose("I want to hang this picture but there's nothing to knock the nail in with.", EMPTY)
     assert _names(plan) == {"hammer"}  # not the whole picture-hanging kit
+
+
+def test_a_request_is_served_by_the_first_active_context_with_an_object_that_fits(
+    reasoner: EmbeddedReasoner,
+) -> None:
+    index = reasoner._name_index
+    scores = np.full(len(reasoner.knowledge.vocabulary.names), 0.1)
+    scores[index["radio"]] = reasoner.params.poor_fit_threshold + 0.05
+    hiking = ContextMatch(_context("hiking", objects=("backpack", "water bottle")), 0.49, "trail")
+    rescue = ContextMatch(_context("rescue", objects=("radio", "map")), 0.49, "missing hiker")
+    assert reasoner._serving_context([hiking, rescue], scores) is rescue.context
+    # No context has a fitting object: the first one still decides (and may lose to an outside object).
+    scores[index["radio"]] = 0.1
+    assert reasoner._serving_context([hiking, rescue], scores) is hiking.context
+    assert reasoner._serving_context([], scores) is None
+
+
+def test_the_rangers_are_called_by_radio_not_with_a_hockey_stick(reasoner: EmbeddedReasoner) -> None:
+    # "the other rangers" alone makes MiniLM think of hockey (a hockey stick was the best use); the
+    # trail evokes hiking first, whose objects call nobody, and search and rescue has the radio.
+    plan = reasoner.decompose(
+        "A hiker is overdue on the trails. Get me what we need to call the other rangers and to see "
+        "which routes she might have taken.",
+        EMPTY,
+    )
+    assert _names(plan) == {"radio", "map"}
