@@ -182,6 +182,11 @@ class PlanController:
         self.go_to_attempts_failed: dict[tuple[str, str], int] = {}
         """``(target, node id)`` -> ``go_to`` subtasks failed for any reason so far."""
         self._t0 = 0.0
+        # candidate_for runs every tick: the planner's view (without the explored share) is kept
+        # while the plan and every scene-graph node are the same objects (nodes are frozen and
+        # replaced on each change, room edges with them), see _planner_view.
+        self._view_key: tuple[object, ...] = ()
+        self._view: MemorySummary | None = None
 
     # --- MissionController -------------------------------------------------------------------
 
@@ -262,9 +267,25 @@ class PlanController:
         summary["objects"] = objects
         return MemorySummary.model_validate(summary)
 
+    def _planner_view(self) -> MemorySummary:
+        """``memory_summary(with_explored=False)``, rebuilt only when the plan or a node changed.
+
+        The summary reads nothing but the plan's targets and the graph's object and room nodes
+        (fields, and the room edges that change with them); the key holds those objects
+        themselves, so an identity match is a match of state.
+        """
+        graph = self.ctx.need_semantic().graph
+        key = (self.plan, *graph.objects(), *graph.rooms())
+        same = self._view is not None and len(key) == len(self._view_key)
+        if not (same and all(a is b for a, b in zip(key, self._view_key, strict=True))):
+            self._view = self.memory_summary(with_explored=False)
+            self._view_key = key
+        assert self._view is not None
+        return self._view
+
     def candidate_for(self, targets: Sequence[TargetLike]) -> str | None:
         """A ready candidate (or verified node) for one of ``targets`` as the planner sees memory."""
-        summary = self.memory_summary(with_explored=False)
+        summary = self._planner_view()
         for target in targets:
             if not isinstance(target, Target):
                 continue

@@ -397,6 +397,35 @@ def test_candidate_for_answers_from_the_planners_view(make_ctx) -> None:
     assert controller.candidate_for([UMBRELLA]) is None
 
 
+def test_candidate_for_follows_every_change_of_the_graph_and_the_plan(make_ctx) -> None:
+    # The planner's view is kept between ticks; each kind of change must show at once, exactly as
+    # a view built afresh shows it.
+    mission, plan = _summary_fixture(make_ctx)
+    controller, graph = mission.controller, mission.ctx.semantic.graph
+    controller.plan = plan
+    boots, shoes = plan.targets
+
+    def answers() -> tuple[str | None, str | None, str | None]:
+        kept = (controller.candidate_for([boots]), controller.candidate_for([shoes]), controller.candidate_for([UMBRELLA]))
+        controller._view = None  # built afresh
+        fresh = (controller.candidate_for([boots]), controller.candidate_for([shoes]), controller.candidate_for([UMBRELLA]))
+        assert kept == fresh
+        return kept
+
+    assert answers() == ("rain boots: rain boots (obj_3, 0.80)", "shoes: sneakers (obj_4, 0.80)", None)
+    graph.set_status("obj_4", ObjectStatus.REJECTED, target="shoes")  # a status
+    assert answers()[1] is None
+    mission.add_node("sneakers", 0.9, (8.0, 1.0), caption="red sneakers")  # a new node
+    assert answers()[1] == "shoes: sneakers (obj_7, 0.90)"
+    graph.set_status("obj_3", ObjectStatus.REJECTED, target="rain boots")
+    assert answers()[0] == "rain boots: rain boots (obj_2, 0.50)"
+    umbrella_plan = Plan(targets=[UMBRELLA], subtasks=[ExploreTask(prompts=["umbrella"], for_targets=["umbrella"])])
+    controller.plan = umbrella_plan  # a new plan
+    answers()
+    mission.add_node("umbrella", 0.9, (2.0, 6.0), caption="black umbrella")
+    assert answers()[2] == "umbrella: umbrella (obj_8, 0.90)"
+
+
 def test_an_unready_detection_does_not_end_the_explore_subtask(make_ctx) -> None:
     mission = Mission(make_ctx, ScriptedReasoner(decompose=[EXPLORE]))
     mission.add_node("umbrella", 0.6, (4.0, 1.05))  # seen from afar, under strong_confidence
