@@ -276,12 +276,11 @@ class PlanController:
         """
         graph = self.ctx.need_semantic().graph
         key = (self.plan, *graph.objects(), *graph.rooms())
-        same = self._view is not None and len(key) == len(self._view_key)
-        if not (same and all(a is b for a, b in zip(key, self._view_key, strict=True))):
-            self._view = self.memory_summary(with_explored=False)
+        kept, old = self._view, self._view_key
+        if kept is None or len(key) != len(old) or any(a is not b for a, b in zip(key, old, strict=True)):
+            kept = self._view = self.memory_summary(with_explored=False)
             self._view_key = key
-        assert self._view is not None
-        return self._view
+        return kept
 
     def candidate_for(self, targets: Sequence[TargetLike]) -> str | None:
         """A ready candidate (or verified node) for one of ``targets`` as the planner sees memory."""

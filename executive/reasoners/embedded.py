@@ -694,12 +694,9 @@ class EmbeddedReasoner:
         that fits X (``scores`` at least ``poor_fit_threshold``), else the first active one; None
         when none is active. "A hiker is overdue on the trails ... to call the other rangers":
         hiking (cue "trail") has nothing to call with, search and rescue has the radio."""
+        floor = self.params.poor_fit_threshold
         for match in active:
-            fits = [
-                float(scores[self._name_index[obj.name]]) >= self.params.poor_fit_threshold
-                for obj in match.context.objects
-            ]
-            if any(fits):
+            if any(scores[self._name_index[obj.name]] >= floor for obj in match.context.objects):
                 return match.context
         return active[0].context if active else None
 
