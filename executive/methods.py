@@ -2,14 +2,20 @@
 
 | method               | targets       | frontier policy                  | instances | verification |
 |----------------------|---------------|----------------------------------|-----------|--------------|
-| `vlnav`              | reasoner      | NeSy (S_VL x S_unknown + S_dist) | yes       | reasoner     |
-| `vlnav-no-ibtp`      | reasoner      | NeSy                             | no        | reasoner     |
-| `vlnav-no-curiosity` | reasoner      | S_VL only                        | yes       | reasoner     |
-| `vlfm`               | literal nouns | value map                        | no        | none (*)     |
-| `frontier`           | literal nouns | closest frontier                 | no        | none (*)     |
-| `oracle`             | ground truth  | none: drives the shortest tour   | —         | known node   |
+| method               | targets       | frontier policy                  | instances | verification | views |
+|----------------------|---------------|----------------------------------|-----------|--------------|-------|
+| `vlnav`              | reasoner      | NeSy (S_VL x S_unknown + S_dist) | yes       | reasoner     | yes   |
+| `vlnav-no-ibtp`      | reasoner      | NeSy                             | no        | reasoner     | yes   |
+| `vlnav-no-curiosity` | reasoner      | S_VL only                        | yes       | reasoner     | yes   |
+| `vlfm`               | literal nouns | value map                        | no        | none (*)     | no    |
+| `frontier`           | literal nouns | closest frontier                 | no        | none (*)     | no    |
+| `oracle`             | ground truth  | none: drives the shortest tour   | —         | known node   | no    |
 
 (*) report on detection: the most confident candidate is taken without a check.
+
+Views: view target points (beyond the paper, ``skills.view_coverage``): the unviewed part of closed rooms the
+LiDAR mapped from outside joins the frontier points of the vlnav family. The baselines keep the
+frontiers of their definitions.
 
 The ``oracle`` knows the targets and their positions (``executive.oracle``): the upper bound,
 limited only by planning through a map it has not seen yet, driving and the time limit.
@@ -48,6 +54,8 @@ class MethodSpec:
         max_go_to_attempts: failed ``go_to`` subtasks of any kind after which a candidate is
             given up (``ControllerParams.max_go_to_attempts``). The oracle plans through space
             it has not mapped, so its paths are found blocked on the way far more often.
+        view_targets: the unviewed part of closed rooms is offered as target points next to the
+            frontier points (``skills.view_coverage``).
     """
 
     name: str
@@ -61,20 +69,26 @@ class MethodSpec:
     oracle: bool = False
     close_look: bool = True
     max_go_to_attempts: int = 10
+    view_targets: bool = False
 
 
 _REPORT_ON_DETECTION = CandidateParams(min_confidence=0.5, strong_confidence=0.5, need_caption=False)
 
 METHODS: dict[str, MethodSpec] = {
-    "vlnav": MethodSpec("vlnav", literal_targets=False, policy="nesy"),
+    "vlnav": MethodSpec("vlnav", literal_targets=False, policy="nesy", view_targets=True),
     "vlnav-no-ibtp": MethodSpec(
-        "vlnav-no-ibtp", literal_targets=False, policy="nesy", selection=SelectionParams(use_instances=False)
+        "vlnav-no-ibtp",
+        literal_targets=False,
+        policy="nesy",
+        selection=SelectionParams(use_instances=False),
+        view_targets=True,
     ),
     "vlnav-no-curiosity": MethodSpec(
         "vlnav-no-curiosity",
         literal_targets=False,
         policy="nesy",
         scoring=ScoringParams(use_distance=False, use_unknown=False),
+        view_targets=True,
     ),
     "vlfm": MethodSpec(
         "vlfm",

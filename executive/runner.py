@@ -53,6 +53,7 @@ from skills.instances import InstancePool
 from skills.planning import PlannerParams, VisibilityGraphPlanner
 from skills.scoring import VLScoreBook
 from skills.value_map import ValueMap
+from skills.view_coverage import ViewCoverage
 from trees.actions.select_frontier_goal import FrontierPolicy
 from trees.context import MissionContext, PathPlanner
 from trees.keys import BlackboardKeys
@@ -315,7 +316,10 @@ def build_plan_mission(
     see ``ControllerParams``.
     """
     policy = _policy(method, ctx)
-    root, slot = build_mission_root(ctx, build_search(ctx, policy, [], name="ExploreWhilePlanning"))
+    grid = ctx.grid
+    views = ViewCoverage(grid.shape, grid.resolution, grid.origin) if method.view_targets else None
+    search = build_search(ctx, policy, [], name="ExploreWhilePlanning")
+    root, slot = build_mission_root(ctx, search, views=views)
     controller = PlanController(
         instruction,
         planner,

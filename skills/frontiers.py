@@ -132,13 +132,26 @@ class FrontierTargets:
 
     Attributes:
         points_xy: ``(N, 2)`` target points, metres, map frame.
-        cluster_index: ``(N,)`` int64 index of each point's cluster in the cluster list.
-        cluster_size: ``(N,)`` int64 size of each point's cluster, cells.
+        cluster_index: ``(N,)`` int64 index of each point's cluster in the cluster list; ``-1``
+            for a view target point (:mod:`skills.view_coverage`).
+        cluster_size: ``(N,)`` int64 size of each point's cluster (a view point: of its unviewed
+            component), cells.
+        unviewed_ratio: ``None`` when every point is a LiDAR frontier point; otherwise ``(N,)``,
+            NaN for the frontier points and, for each view target point, the unviewed share of
+            its room's free cells, in ``[0, 1]``.
     """
 
     points_xy: FloatArray
     cluster_index: IntArray
     cluster_size: IntArray
+    unviewed_ratio: FloatArray | None = None
+
+    @property
+    def is_view(self) -> BoolArray:
+        """``(N,)`` True for the view target points."""
+        if self.unviewed_ratio is None:
+            return np.zeros(len(self.points_xy), dtype=bool)
+        return ~np.isnan(self.unviewed_ratio)
 
 
 def full_frontier_mask(state: npt.NDArray[np.int8]) -> BoolArray:

@@ -13,7 +13,7 @@ import numpy.typing as npt
 from memory.occupancy import OccupancyGrid
 from memory.types import Pose2D
 from skills.frontiers import FrontierTargets
-from skills.scoring import ScoringParams, score_frontiers
+from skills.scoring import ScoringParams, nesy_score, score_frontiers, unknown_score
 from skills.selection import (
     Blacklist,
     FrontierCandidates,
@@ -96,15 +96,36 @@ class NeSyPolicy:
             s_vl = self.semantic.vl_book.lookup(points)
             g = self.grid
             scores = score_frontiers(points, s_vl, pose, g.state, g.resolution, g.origin, self.scoring)
-            terms: dict[str, npt.ArrayLike] = {
-                "s_vl": scores.s_vl,
-                "s_dist": scores.s_dist,
-                "s_unknown": scores.s_unknown,
-            }
-            frontiers = FrontierCandidates.of(points, scores.s_nesy, terms)
+            s_unknown, s_nesy = scores.s_unknown, scores.s_nesy
+            terms: dict[str, npt.ArrayLike] = {"s_vl": scores.s_vl, "s_dist": scores.s_dist}
+            if targets.unviewed_ratio is not None:
+                s_unknown, s_nesy = self._view_scores(targets, scores.s_dist, scores.s_vl, s_unknown)
+                terms["view"] = targets.is_view.astype(np.float64)
+            terms["s_unknown"] = s_unknown
+            frontiers = FrontierCandidates.of(points, s_nesy, terms)
         else:
             frontiers = FrontierCandidates.none()
         return goal_from_decision(self.selector.select(pose, instances, frontiers, now_s=t), t)
+
+    def _view_scores(
+        self,
+        targets: FrontierTargets,
+        s_dist: npt.NDArray[np.float64],
+        s_vl: npt.NDArray[np.float64],
+        s_unknown: npt.NDArray[np.float64],
+    ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:
+        """``S_unknown`` and ``S_NeSy`` with the view target points' unknown term replaced.
+
+        A view point lies in space the LiDAR has mapped, so eq. 6 finds almost nothing unknown
+        around it; what is unknown there is what no camera has seen. Its ``S_unknown`` is eq. 7
+        applied to its room's unviewed share (``skills.view_coverage``), and eq. 8 is unchanged.
+        """
+        if not self.scoring.use_unknown:
+            return s_unknown, nesy_score(s_dist, s_vl, s_unknown, self.scoring)
+        view = targets.is_view
+        ratio = np.nan_to_num(np.asarray(targets.unviewed_ratio, dtype=np.float64), nan=0.0)
+        s_unknown = np.where(view, unknown_score(ratio, self.scoring.k), s_unknown)
+        return s_unknown, nesy_score(s_dist, s_vl, s_unknown, self.scoring)
 
 
 class ValueMapPolicy:

@@ -3,7 +3,7 @@
 ::
 
     [→] Mission (no memory)
-        UpdateFrontiers      frontier map <- every grid update
+        UpdateFrontiers      frontier map <- every grid update (and the view target points)
         Perceive             detector -> scene graph, instance points, VL scores, value map
         [→] Subtask          holds exactly one child: the current subtask's subtree, swapped
                              in place by the mission controller on every (re)plan
@@ -14,6 +14,7 @@ from __future__ import annotations
 import py_trees
 
 from skills.frontiers import FrontierParams
+from skills.view_coverage import ViewCoverage
 from trees.actions.perceive import Perceive, PerceiveParams
 from trees.actions.update_frontiers import UpdateFrontiers
 from trees.context import MissionContext
@@ -26,13 +27,18 @@ def build_mission_root(
     first: py_trees.behaviour.Behaviour,
     frontier_params: FrontierParams | None = None,
     perceive_params: PerceiveParams | None = None,
+    views: ViewCoverage | None = None,
 ) -> tuple[py_trees.behaviour.Behaviour, py_trees.composites.Sequence]:
-    """The mission root and its subtask slot (a one-child sequence) holding ``first``."""
+    """The mission root and its subtask slot (a one-child sequence) holding ``first``.
+
+    ``views``: camera view coverage whose view target points join the frontier targets (the
+    vlnav methods, ``skills.view_coverage``); None publishes the LiDAR frontiers alone.
+    """
     slot = py_trees.composites.Sequence(SLOT_NAME, memory=False, children=[first])
     root = py_trees.composites.Sequence(
         "Mission",
         memory=False,
-        children=[UpdateFrontiers(ctx, frontier_params), Perceive(ctx, perceive_params), slot],
+        children=[UpdateFrontiers(ctx, frontier_params, views=views), Perceive(ctx, perceive_params), slot],
     )
     return root, slot
 
