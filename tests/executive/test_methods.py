@@ -64,3 +64,8 @@ def test_only_the_oracle_knows_the_ground_truth() -> None:
     assert [name for name, spec in METHODS.items() if spec.oracle] == ["oracle"]
     oracle = get_method("oracle")
     assert not oracle.literal_targets and not oracle.value_map
+
+
+def test_only_the_vlnav_family_offers_view_target_points() -> None:
+    with_views = {name for name, spec in METHODS.items() if spec.view_targets}
+    assert with_views == {"vlnav", "vlnav-no-ibtp", "vlnav-no-curiosity"}

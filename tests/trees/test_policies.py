@@ -152,3 +152,39 @@ def test_value_map_skips_reached_and_blacklisted_points() -> None:
     assert goal is not None and goal.xy == NEAR  # the best lies within delta_reached, the next is blocked
     blacklist.add(NEAR, 0.0, "no path")
     assert policy(ROBOT, _frontiers([(1.55, 1.05), FAR, NEAR]), blacklist, 0.0) is None
+
+
+def _with_view_point(points, view_xy, ratio):
+    frontiers = _frontiers(points)
+    n = len(points)
+    return FrontierTargets(
+        np.vstack([frontiers.points_xy.reshape(-1, 2), [view_xy]]),
+        np.append(frontiers.cluster_index, -1),
+        np.append(frontiers.cluster_size, 50),
+        np.append(np.full(n, np.nan), ratio),
+    )
+
+
+def test_nesy_scores_a_view_point_with_its_rooms_unviewed_share_as_s_unknown() -> None:
+    policy, semantic, blacklist = _nesy()
+    _set_vl(semantic, (6.05, 1.05), 0.8)
+    # The view point (5 m away, S_VL 0.8) has nothing LiDAR-unknown around it; with its room 90 %
+    # unviewed, S_unknown = 1 - exp(-3 * 0.9) and it beats the nearer frontier point.
+    goal = policy(ROBOT, _with_view_point([NEAR], (6.05, 1.05), 0.9), blacklist, 0.0)
+    assert goal is not None and goal.xy == (6.05, 1.05) and goal.kind == GoalSource.FRONTIER
+    s_unknown = 1.0 - np.exp(-3.0 * 0.9)
+    assert goal.terms["s_unknown"] == pytest.approx(s_unknown)
+    assert goal.terms["view"] == 1.0
+    d = np.hypot(5.05, 0.05)
+    assert goal.score == pytest.approx(0.5 / (1.0 + d) + 0.8 * s_unknown)
+    # A fully viewed room's share is 0: the view point then ranks by distance like any other.
+    goal = policy(ROBOT, _with_view_point([NEAR], (6.05, 1.05), 0.0), blacklist, 0.0)
+    assert goal is not None and goal.xy == NEAR and goal.terms["view"] == 0.0
+
+
+def test_nesy_without_curiosity_leaves_view_points_on_s_vl_alone() -> None:
+    policy, semantic, blacklist = _nesy(scoring=ScoringParams(use_distance=False, use_unknown=False))
+    _set_vl(semantic, (6.05, 1.05), 0.5)
+    goal = policy(ROBOT, _with_view_point([NEAR, FAR], (6.05, 1.05), 0.9), blacklist, 0.0)
+    assert goal is not None and goal.xy == FAR and goal.score == pytest.approx(0.9)
+    assert goal.terms["s_unknown"] == 1.0

@@ -32,3 +32,32 @@ def test_publishes_targets_that_follow_every_pending_update(make_ctx) -> None:
     rc = grid.world_to_cell(targets.points_xy)
     assert (grid.state[rc[:, 0], rc[:, 1]] == FREE).all()
     assert (grid.state == UNKNOWN).any()
+
+
+def test_with_view_coverage_publishes_the_view_points_after_the_frontier_points(make_ctx) -> None:
+    from memory.occupancy import OCCUPIED
+    from memory.types import LaserScan
+    from skills.view_coverage import ViewCoverage, ViewCoverageParams
+
+    # A 10 m x 10 m known map with a closed 4 m x 4 m room (a door in its west wall).
+    grid = OccupancyGrid((100, 100), 0.1)
+    grid.state[:] = FREE
+    grid.state[30:32, 30:70] = OCCUPIED
+    grid.state[68:70, 30:70] = OCCUPIED
+    grid.state[30:70, 68:70] = OCCUPIED
+    grid.state[30:45, 30:32] = OCCUPIED
+    grid.state[55:70, 30:32] = OCCUPIED
+    ctx = make_ctx(grid=grid, pose=Pose2D(1.0, 1.0, 0.0))
+    views = ViewCoverage(grid.shape, grid.resolution, grid.origin, ViewCoverageParams(max_room_area_m2=30.0))
+    leaf = UpdateFrontiers(ctx, views=views)
+    leaf.tick_once()
+    targets = py_trees.blackboard.Blackboard.get(ctx.keys.frontier_targets)
+    assert targets.is_view.tolist() == [True]  # nothing is unknown: no frontier, one view point
+    x, y = targets.points_xy[0]
+    assert 3.2 < x < 6.8 and 3.2 < y < 6.8
+    # Once a camera has looked round the room's middle the point is withdrawn.
+    angles = np.linspace(-np.pi, np.pi, 720, endpoint=False)
+    scan = LaserScan(angles=angles, ranges=np.full(720, np.inf), max_range=20.0)
+    views.mark_wedge(Pose2D(5.0, 5.0, 0.0), scan, 0.0, 2.0 * np.pi)
+    leaf.tick_once()
+    assert len(py_trees.blackboard.Blackboard.get(ctx.keys.frontier_targets).points_xy) == 0
