@@ -45,6 +45,7 @@ from memory.occupancy import FREE, OccupancyGrid
 from memory.rooms import RoomParams, segment_rooms
 from memory.types import LaserScan, Observation, Pose2D
 from skills.frontiers import FrontierTargets
+from skills.scoring import world_to_cells, wrap_angle
 
 BoolArray = npt.NDArray[np.bool_]
 FloatArray = npt.NDArray[np.float64]
@@ -179,8 +180,7 @@ class ViewCoverage:
             True when a cell was viewed for the first time.
         """
         angles = pose.yaw + np.asarray(scan.angles, dtype=np.float64)
-        off_axis = np.abs(np.mod(angles - yaw + math.pi, 2.0 * math.pi) - math.pi)
-        keep = off_axis <= 0.5 * hfov
+        keep = np.abs(wrap_angle(angles - yaw)) <= 0.5 * hfov
         if not keep.any():
             return False
         ranges = np.asarray(scan.ranges, dtype=np.float64)[keep]
@@ -189,8 +189,8 @@ class ViewCoverage:
         beams, steps = np.nonzero(along)
         s = self._steps[steps]
         kept = angles[keep][beams]
-        cols = np.floor((pose.x + s * np.cos(kept) - self.origin[0]) / self.resolution).astype(np.int64)
-        rows = np.floor((pose.y + s * np.sin(kept) - self.origin[1]) / self.resolution).astype(np.int64)
+        xy = np.stack([pose.x + s * np.cos(kept), pose.y + s * np.sin(kept)], axis=-1)
+        rows, cols = world_to_cells(xy, self.resolution, self.origin).T
         h, w = self._viewed.shape
         inside = (rows >= 0) & (rows < h) & (cols >= 0) & (cols < w)
         rows, cols = rows[inside], cols[inside]

@@ -99,7 +99,8 @@ class NeSyPolicy:
             s_unknown, s_nesy = scores.s_unknown, scores.s_nesy
             terms: dict[str, npt.ArrayLike] = {"s_vl": scores.s_vl, "s_dist": scores.s_dist}
             if targets.unviewed_ratio is not None:
-                s_unknown, s_nesy = self._view_scores(targets, scores.s_dist, scores.s_vl, s_unknown)
+                if self.scoring.use_unknown:
+                    s_unknown, s_nesy = self._view_scores(targets, scores.s_dist, scores.s_vl, s_unknown)
                 terms["view"] = targets.is_view.astype(np.float64)
             terms["s_unknown"] = s_unknown
             frontiers = FrontierCandidates.of(points, s_nesy, terms)
@@ -119,9 +120,8 @@ class NeSyPolicy:
         A view point lies in space the LiDAR has mapped, so eq. 6 finds almost nothing unknown
         around it; what is unknown there is what no camera has seen. Its ``S_unknown`` is eq. 7
         applied to its room's unviewed share (``skills.view_coverage``), and eq. 8 is unchanged.
+        Only called with ``use_unknown`` on: without it ``S_unknown`` is 1 for every point.
         """
-        if not self.scoring.use_unknown:
-            return s_unknown, nesy_score(s_dist, s_vl, s_unknown, self.scoring)
         view = targets.is_view
         ratio = np.nan_to_num(np.asarray(targets.unviewed_ratio, dtype=np.float64), nan=0.0)
         s_unknown = np.where(view, unknown_score(ratio, self.scoring.k), s_unknown)
