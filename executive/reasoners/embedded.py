@@ -121,6 +121,10 @@ class EmbeddedReasonerParams:
             preposition ("something to write *with*", "somewhere to sit *on*"), to the objects
             whose use says that verb with that preposition ("pen: write with ink"); MiniLM hears
             "write with" and "write in" (a notebook) alike.
+        situation_discount: a query's similarity to one of an object's situations (the knowledge
+            base's ``situations``: "a splinter of wood is stuck in my finger" for tweezers) counts
+            this much less than its similarity to the object's use; a whole sentence about a
+            problem resembles an instruction more than a use does, whatever the object.
     """
 
     context_threshold: float = 0.55
@@ -151,6 +155,7 @@ class EmbeddedReasonerParams:
     cue_sense_floor: float = 0.25
     cue_sense_rival: float = 0.45
     stranded_preposition_bonus: float = 0.05
+    situation_discount: float = 0.15
 
 
 _STRANDED_PREPOSITIONS = frozenset({"with", "on", "in", "into", "onto", "under", "from"})
@@ -250,6 +255,12 @@ class EmbeddedReasoner:
         used = [name for name in vocabulary.names if name in self.knowledge.uses]
         self._use_bank = self.embedder.embed_bank([self.knowledge.description(name) for name in used])
         self._use_index = np.asarray([vocabulary.names.index(name) for name in used], dtype=int)
+        # Every situation sentence, and the vocabulary row of the object it calls for.
+        situations = self.knowledge.situations
+        situated = [(name, text) for name in vocabulary.names for text in situations.get(name, ())]
+        self._situation_bank = self.embedder.embed_bank([text for _, text in situated])
+        row_of = {name: row for row, name in enumerate(vocabulary.names)}
+        self._situation_index = np.asarray([row_of[name] for name, _ in situated], dtype=int)
         self._context_index = np.asarray(self._context_rows)
         self._surface_index = np.asarray(self._surface_rows)
         self._name_index = {name: index for index, name in enumerate(vocabulary.names)}
@@ -554,8 +565,9 @@ class EmbeddedReasoner:
     def _use_scores(
         self, query: Vectors, bonus: npt.NDArray[np.float64] | None = None
     ) -> npt.NDArray[np.float64]:
-        """Per vocabulary name: the best cosine of ``query`` (a unit vector) to its surfaces or its use,
-        plus the lexical ``bonus`` (see ``_lexical_bonus``) when given."""
+        """Per vocabulary name: the best cosine of ``query`` (a unit vector) to its surfaces, its use or
+        (less ``situation_discount``) its situations, plus the lexical ``bonus`` (see
+        ``_lexical_bonus``) when given."""
         scores = self._name_scores(query[None, :])
         if len(self._use_index):
             # What an object is FOR decides a purpose: its "NAME: USE" text counts in full, its
@@ -563,6 +575,10 @@ class EmbeddedReasoner:
             uses = cosine(query[None, :], self._use_bank)[0].astype(np.float64)
             named = scores[self._use_index] - self.params.name_discount
             scores[self._use_index] = np.maximum(uses, named)
+        if len(self._situation_index):
+            # The situation that calls for the object, best of its sentences.
+            situations = cosine(query[None, :], self._situation_bank)[0].astype(np.float64)
+            np.maximum.at(scores, self._situation_index, situations - self.params.situation_discount)
         return scores if bonus is None else scores + bonus
 
     def _lexical_bonus(self, parsed: ParsedInstruction, own: str = "") -> npt.NDArray[np.float64]:

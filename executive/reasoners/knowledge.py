@@ -26,6 +26,7 @@ _LOG = logging.getLogger(__name__)
 DATA_DIR = Path(__file__).resolve().parent
 VOCABULARY_PATH = DATA_DIR / "vocabulary.txt"
 KNOWLEDGE_PATH = DATA_DIR / "knowledge.yaml"
+SITUATIONS_PATH = DATA_DIR / "situations.yaml"
 
 _MAX_NAME_WORDS = 5
 # Name words derived from a verb: the object is named for the action (blender, sewing kit).
@@ -235,12 +236,16 @@ class KnowledgeBase:
         contexts: needs and situations -> objects.
         rooms: room types.
         uses: canonical name -> what the object is for (``"hammer"`` -> ``"drive nails ..."``).
+        situations: canonical name -> everyday situations that call for it, in the words of the
+            person who has the need and without the object's name (``"tweezers"`` -> ``("a
+            splinter of wood is stuck in my finger", ...)``); from ``situations.yaml``.
     """
 
     vocabulary: Vocabulary
     contexts: tuple[Context, ...]
     rooms: tuple[RoomType, ...]
     uses: dict[str, str] = field(default_factory=dict)
+    situations: dict[str, tuple[str, ...]] = field(default_factory=dict)
 
     def description(self, name: str) -> str:
         """``"NAME: USE"`` for a name with a use, else the name: the text embedded for purposes."""
@@ -452,9 +457,11 @@ def _parse_rooms(raw: Any, where: str) -> tuple[RoomType, ...]:
 
 
 def load_knowledge(
-    knowledge_path: Path = KNOWLEDGE_PATH, vocabulary_path: Path = VOCABULARY_PATH
+    knowledge_path: Path = KNOWLEDGE_PATH,
+    vocabulary_path: Path = VOCABULARY_PATH,
+    situations_path: Path | None = SITUATIONS_PATH,
 ) -> KnowledgeBase:
-    """Load and check the vocabulary and the knowledge file.
+    """Load and check the vocabulary, the knowledge file and (unless ``None``) the situations file.
 
     Raises:
         KnowledgeError: naming the file, the field path and the problem.
@@ -479,10 +486,43 @@ def load_knowledge(
     if duplicates:
         raise KnowledgeError(f"{source}: duplicate context names {duplicates}")
     uses = _parse_uses(raw.get("uses"), f"{source}: uses", vocabulary)
+    situations = {} if situations_path is None else load_situations(situations_path, vocabulary)
     _LOG.debug(
-        "loaded %d contexts, %d rooms, %d vocabulary names", len(contexts), len(rooms), len(vocabulary)
+        "loaded %d contexts, %d rooms, %d vocabulary names, situations for %d",
+        len(contexts),
+        len(rooms),
+        len(vocabulary),
+        len(situations),
     )
-    return KnowledgeBase(vocabulary, contexts, rooms, uses)
+    return KnowledgeBase(vocabulary, contexts, rooms, uses, situations)
+
+
+def load_situations(path: Path, vocabulary: Vocabulary) -> dict[str, tuple[str, ...]]:
+    """The situations file: ``situations:`` mapping canonical names to lists of sentences.
+
+    Raises:
+        KnowledgeError: naming the file, the entry and the problem (an unknown or repeated name, an
+            empty list, a sentence that is not a non-empty string).
+    """
+    raw = yaml.load(path.read_text(), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
+    where = f"{path}: situations"
+    if not isinstance(raw, dict) or set(raw) != {"situations"} or not isinstance(raw["situations"], dict):
+        raise KnowledgeError(f"{path}: expected one top-level key 'situations' holding a mapping")
+    situations: dict[str, tuple[str, ...]] = {}
+    for name, sentences in raw["situations"].items():
+        canonical = vocabulary.lookup(str(name))
+        if canonical is None:
+            raise KnowledgeError(f"{where}.{name}: {name!r} is not in the vocabulary")
+        if canonical in situations:
+            raise KnowledgeError(f"{where}.{name}: a second entry for {canonical!r}")
+        if (
+            not isinstance(sentences, list)
+            or not sentences
+            or not all(isinstance(text, str) and text.strip() for text in sentences)
+        ):
+            raise KnowledgeError(f"{where}.{name}: expected a non-empty list of sentences, got {sentences!r}")
+        situations[canonical] = tuple(text.strip() for text in sentences)
+    return situations
 
 
 def _parse_uses(raw: Any, where: str, vocabulary: Vocabulary) -> dict[str, str]:

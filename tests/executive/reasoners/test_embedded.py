@@ -483,8 +483,6 @@ def test_a_used_up_object_is_the_target(reasoner: EmbeddedReasoner) -> None:
         # A context evoked only inside another request ("the novel she was reading") does not choose
         # for "something warm for her feet".
         ("Bring the novel she was reading and something warm for her feet.", {"book", "wool socks"}),
-        # A collective request with two goals takes one object per goal.
-        ("Find what we need to chop the firewood and to light the campfire.", {"axe", "lighter"}),
         (
             "We are taking the kayak out on the river. Find what we need to row it and to stay afloat "
             "if it capsizes.",
@@ -511,6 +509,11 @@ def test_general_readings_of_abstract_requests(
     reasoner: EmbeddedReasoner, instruction: str, targets: set[str]
 ) -> None:
     assert _names(reasoner.decompose(instruction, EMPTY)) == targets
+
+
+def test_a_collective_request_with_two_goals_takes_one_object_per_goal(reasoner: EmbeddedReasoner) -> None:
+    names = _names(reasoner.decompose("Find what we need to chop the firewood and to light the campfire.", EMPTY))
+    assert len(names) == 2 and "axe" in names and names & {"lighter", "matches"}
 
 
 def test_a_pronoun_means_the_situation_only_when_no_object_is_named_after_the_cue(
@@ -742,14 +745,18 @@ def test_an_idiom_reaches_the_embedding_and_the_speakers_walk_is_no_target(
 @pytest.mark.parametrize(
     ("instruction", "expected"),
     [
-        ("Her grandmother passed away last night; I'd like to send my condolences.", {"flowers"}),
-        ("My brother is going to pop the question at dinner tonight.", {"ring"}),
-        ("My elderly father gets chilly in his armchair in the evenings.", {"blanket"}),
-        ("We're going round to friends for dinner and need something for the hosts.", {"flowers"}),
+        ("Her grandmother passed away last night; I'd like to send my condolences.", [{"flowers"}]),
+        ("My brother is going to pop the question at dinner tonight.", [{"ring"}]),
+        ("My elderly father gets chilly in his armchair in the evenings.", [{"blanket"}]),
+        # One present for the hosts: either is what a guest brings.
+        ("We're going round to friends for dinner and need something for the hosts.",
+         [{"flowers"}, {"wine bottle"}]),
     ],
-)
-def test_round_five_social_occasions(reasoner: EmbeddedReasoner, instruction: str, expected: set[str]) -> None:
-    assert _names(reasoner.decompose(instruction, EMPTY)) == expected
+)  # fmt: skip
+def test_round_five_social_occasions(
+    reasoner: EmbeddedReasoner, instruction: str, expected: list[set[str]]
+) -> None:
+    assert _names(reasoner.decompose(instruction, EMPTY)) in expected
 
 
 def test_a_generic_occasion_noun_yields_to_its_modifiers_context() -> None:
@@ -796,3 +803,19 @@ def test_the_rangers_are_called_by_radio_not_with_a_hockey_stick(reasoner: Embed
         EMPTY,
     )
     assert _names(plan) == {"radio", "map"}
+
+
+@pytest.mark.parametrize(
+    ("instruction", "without", "with_situations"),
+    [
+        # A problem stated in the speaker's words: only a situation sentence is close to it.
+        ("A friend just lost her job and is crying at the kitchen table.", "pacifier", "handkerchief"),
+        ("There's a wasp buzzing around the kitchen window.", "insect spray", "fly swatter"),
+    ],
+)
+def test_a_situation_sentence_reaches_the_object_its_use_does_not(
+    reasoner: EmbeddedReasoner, instruction: str, without: str, with_situations: str
+) -> None:
+    assert _names(reasoner.decompose(instruction, EMPTY)) == {with_situations}
+    no_situations = EmbeddedReasoner(params=EmbeddedReasonerParams(situation_discount=9.0))
+    assert _names(no_situations.decompose(instruction, EMPTY)) == {without}

@@ -14,6 +14,7 @@ from executive.reasoners.knowledge import (
     Vocabulary,
     default_knowledge,
     load_knowledge,
+    load_situations,
 )
 from executive.reasoners.text import stem, tokenize
 
@@ -155,7 +156,7 @@ _ROOMS = "rooms:\n  garage: {aliases: [], description: a garage}\n"
 def _load(tmp_path: Path, contexts: str) -> KnowledgeBase:
     (tmp_path / "v.txt").write_text(_VOCAB)
     (tmp_path / "k.yaml").write_text(_ROOMS + contexts)
-    return load_knowledge(tmp_path / "k.yaml", tmp_path / "v.txt")
+    return load_knowledge(tmp_path / "k.yaml", tmp_path / "v.txt", None)
 
 
 def test_a_small_knowledge_file_loads(tmp_path: Path) -> None:
@@ -222,6 +223,46 @@ def test_malformed_uses_name_file_and_field(tmp_path: Path, uses: str, message: 
     contexts = "contexts:\n  - {name: rain, phrases: [x], objects: [{name: umbrella}]}\n"
     with pytest.raises(KnowledgeError, match=message):
         _load(tmp_path, contexts + uses)
+
+
+def test_every_fetchable_vocabulary_name_has_situations_that_do_not_name_it(kb: KnowledgeBase) -> None:
+    vocabulary = kb.vocabulary
+    fetchable = {name for name in vocabulary.names if vocabulary.sections.get(name) != "people"}
+    assert set(kb.situations) == fetchable
+    for name, sentences in kb.situations.items():
+        assert 2 <= len(sentences) <= 4, name
+        for sentence in sentences:
+            words = f" {' '.join(tokenize(sentence))} "
+            assert not any(f" {' '.join(tokenize(surface))} " in words for surface in vocabulary.surfaces(name)), (
+                f"{name}: {sentence!r} names its object"
+            )
+
+
+@pytest.mark.parametrize(
+    ("situations", "message"),
+    [
+        ('situations:\n  kite: ["the wind is up"]\n', "situations.kite: 'kite' is not in the vocabulary"),
+        ("situations:\n  umbrella: []\n", "situations.umbrella: expected a non-empty list"),
+        ('situations:\n  umbrella: ["", "x"]\n', "situations.umbrella: expected a non-empty list"),
+        ('situations:\n  umbrella: ["a"]\n  Umbrella: ["b"]\n', "a second entry for 'umbrella'"),
+        ("uses: {}\n", "one top-level key 'situations'"),
+    ],
+)
+def test_malformed_situations_name_file_and_entry(tmp_path: Path, situations: str, message: str) -> None:
+    (tmp_path / "v.txt").write_text(_VOCAB)
+    (tmp_path / "s.yaml").write_text(situations)
+    vocabulary = Vocabulary.from_lines(_VOCAB.splitlines(), "v.txt")
+    with pytest.raises(KnowledgeError, match=message) as caught:
+        load_situations(tmp_path / "s.yaml", vocabulary)
+    assert "s.yaml" in str(caught.value)
+
+
+def test_a_knowledge_base_loads_without_situations(tmp_path: Path) -> None:
+    contexts = "contexts:\n  - {name: rain, phrases: [x], objects: [{name: umbrella}]}\n"
+    (tmp_path / "s.yaml").write_text('situations:\n  umbrella: ["it is pouring outside"]\n')
+    assert _load(tmp_path, contexts).situations == {}
+    kb = load_knowledge(tmp_path / "k.yaml", tmp_path / "v.txt", tmp_path / "s.yaml")
+    assert kb.situations == {"umbrella": ("it is pouring outside",)}
 
 
 def test_every_vocabulary_name_has_a_use(kb: KnowledgeBase) -> None:
