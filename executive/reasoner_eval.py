@@ -50,6 +50,7 @@ SETS = {
     "dev2": EVAL_DIR / "unseen_dev2.yaml",
     "dev3": EVAL_DIR / "unseen_dev3.yaml",
     "dev4": EVAL_DIR / "unseen_dev4.yaml",
+    "dev5": EVAL_DIR / "unseen_dev5.yaml",
 }
 """The instruction sets: ``seen`` (the knowledge base's own kinds), ``unseen`` (concepts outside
 it, written before tuning but read since: a development set now), ``blind`` (written on
@@ -62,7 +63,10 @@ broadened knowledge base, written before that knowledge and before it was first 
 used for development), ``dev4`` (a fourth development set weighted towards social occasions and
 implicit needs, written on 2026-12-14 in round 5 from the writer's judgement before reading the
 knowledge base or the reasoner in detail and before it was first measured; read and used for
-development)."""
+development), ``dev5`` (a fifth development set weighted towards social occasions and
+multi-target instructions, written on 2026-12-15 by a writer who read only the vocabulary and the
+file format, before its first run, which is recorded in docs/reasoner.md; read and used for
+development after that run)."""
 HELD_OUT = frozenset({"blind", "blind2"})
 """Sets whose failures are not printed (only their totals), so reading them cannot tune the reasoner;
 ``--show-held-out-failures`` prints them anyway."""

@@ -19,6 +19,7 @@ from __future__ import annotations
 import re
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
+from itertools import pairwise
 
 from executive.reasoners.knowledge import Mention, Vocabulary
 from executive.reasoners.text import parse_count
@@ -31,7 +32,8 @@ _LACK = re.compile(
 )
 
 # (tokens, strictness): 0 anywhere; 1 not after a determiner ("the need"); 2 only where an
-# imperative can start ("weather report indicates" is no request).
+# imperative can start ("weather report indicates" is no request); 3 likewise, but not after "to"
+# ("*take* the watering can from the shed" asks for it, "we want to *take* the canoe out" does not).
 _TRIGGERS: tuple[tuple[tuple[str, ...], int], ...] = tuple(
     (tuple(phrase.split()), strictness)
     for phrase, strictness in (
@@ -114,6 +116,7 @@ _TRIGGERS: tuple[tuple[tuple[str, ...], int], ...] = tuple(
         ("pick", 2),
         ("put", 2),
         ("place", 2),
+        ("take", 3),
         ("count", 2),
         ("set out", 2),
         ("lay out", 2),
@@ -457,6 +460,13 @@ class InstructionParser:
                 for item, span in self._asked_about(clause_parts, question=number in questions):
                     items.append(item)
                     requested_spans.append(span)
+        group = group_size(all_tokens)
+        if group is not None:
+            # "There'll be eight of us; bring a mug for each person": one mug per member.
+            items = [
+                replace(item, count=group) if item.count == 1 and is_distributive(item.text.split()) else item
+                for item in items
+            ]
         incidental = tuple(
             dict.fromkeys(
                 mention.canonical
@@ -577,7 +587,9 @@ class InstructionParser:
                 previous in DETERMINERS or tokens[index + len(phrase) : index + len(phrase) + 1] == ["to"]
             ):
                 continue  # "the need", "I need to measure" (a purpose, not an object)
-            if strictness == 2 and previous not in _IMPERATIVE_START:
+            if strictness >= 2 and previous not in _IMPERATIVE_START:
+                continue
+            if strictness == 3 and previous == "to":
                 continue
             if phrase in _MOTIONS and _own_plan(tokens, index):
                 continue  # "I have to walk to the bus stop": where the speaker goes, not a request
@@ -792,10 +804,18 @@ class InstructionParser:
         *,
         run_on: bool = True,
     ) -> tuple[ItemRequest, tuple[int, int]] | None:
+        if tokens[start] == "not":
+            return None  # "the yellow umbrella, not the black one": an alternative ruled out
+        lead = start
+        while lead < end and tokens[lead] in _RECIPIENTS:
+            lead += 1  # "find *me* the one for ..."
+        pronoun_one = end - lead > 1 and tokens[lead] == "the" and tokens[lead + 1] in {"one", "ones"}
+        if pronoun_one and (lead + 2 >= end or tokens[lead + 2] not in _ONE_PURPOSE):
+            return None  # "the frying pan, the one hanging above the stove": said of an item named before
         count = 1
         half = False
-        index = start
-        while index < end:
+        index = lead + 1 if pronoun_one else start
+        while index < end and not pronoun_one:
             token = tokens[index]
             number = parse_count(token)
             if number is not None and not (token == "one" and index + 1 < end and tokens[index + 1] == "of"):
@@ -804,6 +824,8 @@ class InstructionParser:
                 half = True  # "half a dozen eggs"
             elif token in DETERMINERS or token.endswith("'s") or self._is_name(raw[index], index):
                 pass  # articles, possessives ("Rob's"), names ("find Rob a coat")
+            elif token in _QUANTITY_NOUNS and index + 1 < end and tokens[index + 1] == "of":
+                index += 1  # "all sorts of gardening tools": the tools
             else:
                 break
             index += 1
@@ -817,7 +839,8 @@ class InstructionParser:
         if destination is not None:
             return destination
         state = next((i for i in range(index, end) if tokens[i] in _STATES), None)
-        if (tokens[index] in INDEFINITE and not in_name) or state is not None:
+        if (tokens[index] in INDEFINITE and not in_name) or state is not None or pronoun_one:
+            # "the one for trimming the rose bush" asks, like "something for ...", for what serves.
             # The purpose ends where a room is named: "something to clean the air *in the guest room*",
             # and where a clause with its own subject begins: "something to read *while he waits*".
             stop = self._place_start(tokens, index, len(tokens) if run_on else end)
@@ -834,7 +857,7 @@ class InstructionParser:
                 "",
                 count=count,
                 indefinite=True,
-                single=state is None and tokens[index] in _SINGLE,
+                single=state is None and (tokens[index] in _SINGLE or pronoun_one),
                 wear=wear,
                 purpose=purpose_phrase(rest),
                 description=_describe(tokens[index:stop]),
@@ -906,6 +929,42 @@ class InstructionParser:
             ),
             (index, head_end),
         )
+
+
+# After "the one(s)", these start what the pronoun is for: "the one for trimming the roses".
+_ONE_PURPOSE = frozenset({"for", "to", "that", "which", "you", "we", "i"})
+# "all sorts of X", "lots of X": the quantity noun and its "of" are no part of the item.
+_QUANTITY_NOUNS = frozenset(
+    {"sorts", "sort", "kinds", "kind", "types", "type", "lots", "lot", "plenty", "bunch"}
+)
+# A distributive phrase: "a mug *for each* person" wants one per member of the group.
+_DISTRIBUTIVE = (("for", "each"), ("for", "every"), ("for", "everyone"), ("for", "everybody"), ("each", "of"),
+                 ("one", "each"), ("per", "person"), ("per", "guest"))  # fmt: skip
+# Who a group is: "eight of us", "three visitors", "the six guests".
+_GROUP_NOUNS = frozenset(
+    {"people", "persons", "guests", "visitors", "kids", "children", "colleagues", "friends", "players",
+     "diners", "adults", "students", "participants", "attendees", "workers", "employees", "members", "boys",
+     "girls", "men", "women", "passengers", "campers", "volunteers", "customers", "clients", "residents"}
+)  # fmt: skip
+
+
+def group_size(tokens: Sequence[str]) -> int | None:
+    """The size of the group an instruction speaks of ("eight of us", "three visitors"), if any."""
+    for index, token in enumerate(tokens[:-1]):
+        number = parse_count(token)
+        if number is None or number < 2:
+            continue
+        after = tokens[index + 1]
+        of_pronoun = after == "of" and index + 2 < len(tokens) and tokens[index + 2] in _RECIPIENTS
+        if after in _GROUP_NOUNS or of_pronoun:
+            return number
+    return None
+
+
+def is_distributive(tokens: Sequence[str]) -> bool:
+    """Whether an item's words ask for one per member of a group ("a chair for each of them")."""
+    pairs = set(pairwise(tokens))
+    return bool(pairs & set(_DISTRIBUTIVE)) or "apiece" in tokens
 
 
 # Protective nouns that English also puts after the body part: "protection for the eyes" = "eye protection".

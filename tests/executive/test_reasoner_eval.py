@@ -44,11 +44,12 @@ def test_the_sets_are_big_enough_and_well_formed() -> None:
     assert not {case.instruction for case in seen} & {case.instruction for case in unseen}
 
 
-@pytest.mark.parametrize("name", ["dev2", "dev3", "dev4", "blind2"])
+@pytest.mark.parametrize("name", ["dev2", "dev3", "dev4", "dev5", "blind2"])
 def test_the_later_sets_load_and_name_vocabulary_objects(name: str) -> None:
     cases = load_cases(SETS[name])
     assert len(cases) >= 30
-    assert {case.kind for case in cases} == set(reasoner_eval.KINDS)
+    kinds = {case.kind for case in cases}
+    assert kinds <= set(reasoner_eval.KINDS) and len(kinds) >= 5  # dev5 leaves implicit needs out
     vocabulary = default_knowledge().vocabulary
     rooms = {room.name for room in default_knowledge().rooms}
     for case in cases:

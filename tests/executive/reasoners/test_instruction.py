@@ -10,6 +10,8 @@ from executive.reasoners.instruction import (
     ItemRequest,
     ParsedInstruction,
     colours_agree,
+    group_size,
+    is_distributive,
     purpose_phrase,
 )
 from executive.reasoners.knowledge import default_knowledge
@@ -502,3 +504,42 @@ def test_a_lack_asks_for_something_that_fills_it(
 ) -> None:
     (item,) = parser.parse(instruction).items
     assert item.indefinite and item.single and item.purpose == purpose
+
+
+def test_take_asks_for_an_object_only_as_an_imperative(parser: InstructionParser) -> None:
+    assert _items(parser.parse("Take the watering can from the shed.")) == [("watering can", (), 1)]
+    # After "to" it is the speaker's plan: the canoe is what they will use, not what is wanted.
+    assert _items(parser.parse("Check down by the lake: we want to take the canoe out.")) == []
+
+
+def test_an_alternative_ruled_out_is_no_item(parser: InstructionParser) -> None:
+    parsed = parser.parse("Get me the yellow striped umbrella by the front door, not the black one.")
+    assert [(item.name, item.attributes) for item in parsed.items] == [("umbrella", ("yellow", "striped"))]
+
+
+def test_the_one_describes_an_item_named_before_or_asks_like_something(parser: InstructionParser) -> None:
+    parsed = parser.parse("Bring me the heavy cast-iron frying pan, the one hanging above the stove.")
+    assert _items(parsed) == [("frying pan", ("heavy", "cast-iron"), 1)]
+    assert "stove" in parsed.incidental
+    parsed = parser.parse(
+        "There are all sorts of gardening tools in the shed; find me the one for trimming the rose bush."
+    )
+    assert [item.head for item in parsed.items if not item.indefinite] == ["gardening tools"]  # no "sorts of"
+    request = next(item for item in parsed.items if item.indefinite)
+    assert request.single and request.purpose == "for trimming the rose bush"
+
+
+def test_one_per_member_of_the_group_the_instruction_speaks_of(parser: InstructionParser) -> None:
+    parsed = parser.parse("There'll be eight of us in the meeting; bring a coffee mug for each person.")
+    assert _items(parsed) == [("mug", (), 8)]
+    parsed = parser.parse("Three visitors are waiting in the lobby. Bring a chair for each of them.")
+    assert _items(parsed) == [("chair", (), 3)]
+    # Without a group the count stays; without a distributive phrase the group size is no count.
+    assert _items(parser.parse("Bring a chair for each of them.")) == [("chair", (), 1)]
+    assert _items(parser.parse("Three visitors are waiting in the lobby. Bring a chair.")) == [
+        ("chair", (), 1)
+    ]
+    assert group_size(["the", "six", "of", "us"]) == 6 and group_size(["two", "guests"]) == 2
+    assert group_size(["one", "of", "us"]) is None and group_size(["three", "chairs"]) is None
+    assert is_distributive(["a", "mug", "for", "each", "person"])
+    assert not is_distributive(["a", "mug", "for", "me"])
