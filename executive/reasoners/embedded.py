@@ -158,6 +158,12 @@ class EmbeddedReasonerParams:
     situation_discount: float = 0.15
 
 
+_BODY_PARTS = frozenset(
+    {"neck", "hand", "foot", "feet", "head", "ear", "eye", "face", "nose", "lip", "back", "knee", "shoulder",
+     "skin", "hair", "tooth", "teeth", "finger", "toe", "leg", "arm", "wrist", "ankle", "throat", "chest"}
+)  # fmt: skip
+"""Body parts (singular) an instruction's complaint and an object's use can both name."""
+
 _STRANDED_PREPOSITIONS = frozenset({"with", "on", "in", "into", "onto", "under", "from"})
 """Prepositions a "something to VERB ..." request can end on, naming how the object serves."""
 
@@ -269,6 +275,11 @@ class EmbeddedReasoner:
             self._name_index[name]: (words, [stem(word) for word in words])
             for name in used
             for words in [tokenize(self.knowledge.uses[name])]
+        }
+        # The body parts each object's use names ("scarf: keeps the neck warm" -> neck).
+        self._use_body_parts = {
+            name: frozenset(singular(word) for word in tokenize(use) if singular(word) in _BODY_PARTS)
+            for name, use in self.knowledge.uses.items()
         }
         self._lexical = LexicalIndex(self.knowledge)
         self._cues = CueIndex(self.knowledge.contexts)
@@ -1032,9 +1043,15 @@ class EmbeddedReasoner:
             if difficulty
             else None
         )
+        parts = {singular(word) for word in parsed.tokens if singular(word) in _BODY_PARTS}
         for match in chosen:
             objects = [obj for obj in match.context.defaults if obj.wear] if wear else []
             objects = objects or list(match.context.defaults)
+            if parts and len(objects) > 1:
+                # "My neck is freezing": of the cold-weather clothes, what the neck needs (a scarf,
+                # "keeps the neck warm"), when some object's use names that body part.
+                named = [obj for obj in objects if parts & self._use_body_parts.get(obj.name, frozenset())]
+                objects = named or objects
             if difficulty_scores is not None and len(objects) > 1:
                 # "she wants to read but can't make out the small print": of the context's objects,
                 # those that overcome the stated difficulty (reading glasses, not a book).

@@ -819,3 +819,15 @@ def test_a_situation_sentence_reaches_the_object_its_use_does_not(
     assert _names(reasoner.decompose(instruction, EMPTY)) == {with_situations}
     no_situations = EmbeddedReasoner(params=EmbeddedReasonerParams(situation_discount=9.0))
     assert _names(no_situations.decompose(instruction, EMPTY)) == {without}
+
+
+def test_a_complaint_about_a_body_part_keeps_the_context_objects_for_it(reasoner: EmbeddedReasoner) -> None:
+    # Of the cold-weather defaults (coat, scarf, gloves), the one whose use names the neck.
+    assert _names(reasoner.decompose("Look in the hall closet with the winter things. My neck is freezing.", EMPTY)) == {
+        "scarf"
+    }
+    assert _names(reasoner.decompose("It's freezing outside and my hands are numb.", EMPTY)) == {"winter gloves"}
+    # No body part: the context's defaults as before.
+    assert {"winter coat", "scarf", "winter gloves"} <= _names(
+        reasoner.decompose("A blizzard is on its way; help me dress warmly.", EMPTY)
+    )
