@@ -881,6 +881,21 @@ class InstructionParser:
                 text, guard_name, guard_head, count=count, description=_describe(tokens[index:end])
             )
             return request, (index, guard_end)
+        named_inside = any(index <= m.start < head_end for m in mentions)
+        if words[-1] in _VAGUE_HEADS and len(words) > 1 and not named_inside:
+            # "the round evergreen thing we hang on the door": a thing its words describe, asked
+            # for like "something ..." (the description and the context choose it).
+            request = ItemRequest(
+                text,
+                None,
+                "",
+                count=count,
+                indefinite=True,
+                single=True,
+                purpose=purpose_phrase(tokens[head_end:end]),
+                description=_describe(tokens[index:end]),
+            )
+            return request, (index, head_end)
         room = self._room_at(tokens, index)
         if room is not None and room[1] == len(words):
             return None  # "go to the kitchen": a place, not an object
@@ -931,6 +946,9 @@ class InstructionParser:
         )
 
 
+# Head nouns that name nothing: "the little *thing* I click with" is described, not named.
+_VAGUE_HEADS = frozenset({"thing", "things", "stuff", "item", "gadget", "gizmo", "contraption", "doohickey",
+                          "thingy", "whatsit", "object", "device"})  # fmt: skip
 # After "the one(s)", these start what the pronoun is for: "the one for trimming the roses".
 _ONE_PURPOSE = frozenset({"for", "to", "that", "which", "you", "we", "i"})
 # "all sorts of X", "lots of X": the quantity noun and its "of" are no part of the item.

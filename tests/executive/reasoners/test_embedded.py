@@ -831,3 +831,12 @@ def test_a_complaint_about_a_body_part_keeps_the_context_objects_for_it(reasoner
     assert {"winter coat", "scarf", "winter gloves"} <= _names(
         reasoner.decompose("A blizzard is on its way; help me dress warmly.", EMPTY)
     )
+
+
+def test_a_described_thing_is_chosen_by_its_description(reasoner: EmbeddedReasoner) -> None:
+    plan = reasoner.decompose(
+        "We're decorating for Christmas. Bring the round evergreen thing we hang on the front door.", EMPTY
+    )
+    assert _names(plan) == {"wreath"}  # not the Christmas context's other defaults
+    plan = reasoner.decompose("Bring my laptop from the study, and the little thing I click with.", EMPTY)
+    assert _names(plan) == {"laptop", "mouse"}

@@ -543,3 +543,12 @@ def test_one_per_member_of_the_group_the_instruction_speaks_of(parser: Instructi
     assert group_size(["one", "of", "us"]) is None and group_size(["three", "chairs"]) is None
     assert is_distributive(["a", "mug", "for", "each", "person"])
     assert not is_distributive(["a", "mug", "for", "me"])
+
+
+def test_a_vague_head_with_a_description_asks_like_something(parser: InstructionParser) -> None:
+    parsed = parser.parse(
+        "Bring my laptop from the study, and the little thing I click with that goes with it."
+    )
+    assert _items(parsed) == [("laptop", (), 1)]
+    request = next(item for item in parsed.items if item.indefinite)
+    assert request.single and request.description.startswith("little thing i click with")
