@@ -159,10 +159,11 @@ class EmbeddedReasonerParams:
 
 
 _BODY_PARTS = frozenset(
-    {"neck", "hand", "foot", "feet", "head", "ear", "eye", "face", "nose", "lip", "back", "knee", "shoulder",
-     "skin", "hair", "tooth", "teeth", "finger", "toe", "leg", "arm", "wrist", "ankle", "throat", "chest"}
+    {"neck", "hand", "foot", "ear", "eye", "face", "nose", "lip", "knee", "shoulder", "skin", "hair", "tooth",
+     "finger", "toe", "leg", "arm", "wrist", "ankle", "throat", "chest"}
 )  # fmt: skip
-"""Body parts (singular) an instruction's complaint and an object's use can both name."""
+"""Body parts (singular) an instruction's complaint and an object's use can both name; not "head"
+or "back", which are as often a verb or an adverb ("we head out", "bring it back")."""
 
 _STRANDED_PREPOSITIONS = frozenset({"with", "on", "in", "into", "onto", "under", "from"})
 """Prepositions a "something to VERB ..." request can end on, naming how the object serves."""
