@@ -218,12 +218,13 @@ def test_cancel_stops_the_robot_and_reports_cancelled(make_world) -> None:
     assert response.success and "cancelling mission" in response.message
     assert wait_until(lambda: operator.state == "cancelled")
     assert operator.statuses[-1]["failure_cause"] == "cancelled"
-    # The last command is a hold at the robot, and nothing follows it.
+    # The last command is a hold at the robot, and nothing but a hold follows it: the status and the
+    # commands travel on different topics, so a repeated hold may arrive just after the status.
     hold = base.way_points[-1]
     assert math.dist(hold, (base.pose.x, base.pose.y)) < 0.1
     n = len(base.way_points)
     time.sleep(0.5)
-    assert len(base.way_points) == n
+    assert all(math.dist(point, hold) < 0.1 for point in base.way_points[n - 1 :])
     assert operator.cancel().success is False  # nothing left to cancel
 
 
