@@ -956,8 +956,8 @@ _QUANTITY_NOUNS = frozenset(
     {"sorts", "sort", "kinds", "kind", "types", "type", "lots", "lot", "plenty", "bunch"}
 )
 # A distributive phrase: "a mug *for each* person" wants one per member of the group.
-_DISTRIBUTIVE = (("for", "each"), ("for", "every"), ("for", "everyone"), ("for", "everybody"), ("each", "of"),
-                 ("one", "each"), ("per", "person"), ("per", "guest"))  # fmt: skip
+_DISTRIBUTIVE = frozenset({("for", "each"), ("for", "every"), ("for", "everyone"), ("for", "everybody"),
+                           ("each", "of"), ("one", "each"), ("per", "person"), ("per", "guest")})  # fmt: skip
 # Who a group is: "eight of us", "three visitors", "the six guests".
 _GROUP_NOUNS = frozenset(
     {"people", "persons", "guests", "visitors", "kids", "children", "colleagues", "friends", "players",
@@ -981,8 +981,7 @@ def group_size(tokens: Sequence[str]) -> int | None:
 
 def is_distributive(tokens: Sequence[str]) -> bool:
     """Whether an item's words ask for one per member of a group ("a chair for each of them")."""
-    pairs = set(pairwise(tokens))
-    return bool(pairs & set(_DISTRIBUTIVE)) or "apiece" in tokens
+    return not _DISTRIBUTIVE.isdisjoint(pairwise(tokens)) or "apiece" in tokens
 
 
 # Protective nouns that English also puts after the body part: "protection for the eyes" = "eye protection".

@@ -467,8 +467,7 @@ def load_knowledge(
         KnowledgeError: naming the file, the field path and the problem.
     """
     vocabulary = Vocabulary.from_lines(vocabulary_path.read_text().splitlines(), str(vocabulary_path))
-    # The C loader (libyaml) when present: the file has hundreds of contexts (~0.3 s faster).
-    raw = yaml.load(knowledge_path.read_text(), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
+    raw = _read_yaml(knowledge_path)
     source = str(knowledge_path)
     if not isinstance(raw, dict) or not {"rooms", "contexts"} <= set(raw) <= {"rooms", "contexts", "uses"}:
         raise KnowledgeError(f"{source}: expected the top-level keys 'rooms', 'contexts' and optional 'uses'")
@@ -497,6 +496,12 @@ def load_knowledge(
     return KnowledgeBase(vocabulary, contexts, rooms, uses, situations)
 
 
+def _read_yaml(path: Path) -> Any:
+    """A YAML file, with the C loader (libyaml) when present: the knowledge file has hundreds of
+    contexts and the situations file thousands of sentences (~0.3 s faster each)."""
+    return yaml.load(path.read_text(), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
+
+
 def load_situations(path: Path, vocabulary: Vocabulary) -> dict[str, tuple[str, ...]]:
     """The situations file: ``situations:`` mapping canonical names to lists of sentences.
 
@@ -504,7 +509,7 @@ def load_situations(path: Path, vocabulary: Vocabulary) -> dict[str, tuple[str, 
         KnowledgeError: naming the file, the entry and the problem (an unknown or repeated name, an
             empty list, a sentence that is not a non-empty string).
     """
-    raw = yaml.load(path.read_text(), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
+    raw = _read_yaml(path)
     where = f"{path}: situations"
     if not isinstance(raw, dict) or set(raw) != {"situations"} or not isinstance(raw["situations"], dict):
         raise KnowledgeError(f"{path}: expected one top-level key 'situations' holding a mapping")
