@@ -51,6 +51,7 @@ SETS = {
     "dev3": EVAL_DIR / "unseen_dev3.yaml",
     "dev4": EVAL_DIR / "unseen_dev4.yaml",
     "dev5": EVAL_DIR / "unseen_dev5.yaml",
+    "dev6": EVAL_DIR / "unseen_dev6.yaml",
 }
 """The instruction sets: ``seen`` (the knowledge base's own kinds), ``unseen`` (concepts outside
 it, written before tuning but read since: a development set now), ``blind`` (written on
@@ -66,7 +67,9 @@ knowledge base or the reasoner in detail and before it was first measured; read 
 development), ``dev5`` (a fifth development set weighted towards social occasions and
 multi-target instructions, written on 2026-12-15 by a writer who read only the vocabulary and the
 file format, before its first run, which is recorded in docs/reasoner.md; read and used for
-development after that run)."""
+development after that run), ``dev6`` (a sixth development set over all six kinds, written on
+2026-12-25 the same way as ``dev5``, avoiding the concepts of ``blind2``, before its first run,
+which is recorded in docs/reasoner.md; read and used for development after that run)."""
 HELD_OUT = frozenset({"blind", "blind2"})
 """Sets whose failures are not printed (only their totals), so reading them cannot tune the reasoner;
 ``--show-held-out-failures`` prints them anyway."""

@@ -509,6 +509,7 @@ class EmbeddedReasoner:
         for request in singles:
             if id(request) not in consumed and id(request) in item_vectors:
                 governing = self._governing_contexts(active, request, parsed)
+                governing += [match for match in evoked if match not in governing]
                 # "find the bubbly and something to pour it into": "it" is the item asked for before.
                 situation = _object_referent(request, parsed, grounded_as)
                 situation = situation or self._situation_referent(request, governing, parsed)
@@ -684,12 +685,15 @@ class EmbeddedReasoner:
         grounding: Grounding,
     ) -> None:
         """A "something to X" request: the object whose name or use fits X best (active context first)."""
-        bonus = self._lexical_bonus(parsed, plain_words(item.description))
+        bonus = self._lexical_bonus(parsed, _without_place(plain_words(item.description)))
         bonus = bonus + self._stranded_preposition_bonus(item.description)
         scores = self._without_incidental(self._use_scores(query, bonus), parsed)
-        for target in grounding.targets:
-            if target.name in self._name_index:
-                scores[self._name_index[target.name]] = -1.0
+        # What is already a target, or asked for by name ("the wheel we keep"), is not this request.
+        taken = [target.name for target in grounding.targets]
+        taken += [other.name for other in parsed.items if other.name is not None and other is not item]
+        for name in taken:
+            if name in self._name_index:
+                scores[self._name_index[name]] = -1.0
         best = int(np.argmax(scores))
         context = self._serving_context(active, scores)
         if context is not None:
@@ -872,17 +876,49 @@ class EmbeddedReasoner:
             refined = self._sole_refinement(name)
         if refined is not None:
             obj, context = refined
+            # "the wheel we keep for this" names a wheel change: it bears on the other requests.
+            evoked.extend(m for m in similar if m.context is context and m not in evoked)
             grounding.add(
                 self._target(obj, context, attributes, item.count),
                 parsed.room_hint,
                 f"{item.head!r} + {context.name} -> {obj.name}",
             )
             return
+        if description_vector is not None and (item.appositive or _has_relative_clause(item)):
+            # "the round wooden board, the one we slice the cheese on": the description chooses
+            # among the names the head word ends (cutting board, ironing board, ...).
+            name = self._family_choice(name, description_vector, parsed)
         grounding.add(
             self._plain_target(name, attributes, item.count),
             parsed.room_hint,
             f"requested {name}" + (f" ({' '.join(attributes)})" if attributes else ""),
         )
+
+    def _family_choice(self, name: str, query: Vectors, parsed: ParsedInstruction) -> str:
+        """The vocabulary name ending in the one-word ``name`` ("board" -> "cutting board", "case" ->
+        "briefcase") whose use fits ``query`` best; ``name`` itself when it has several words or ends
+        no other name,
+        or when it is a vocabulary name that fits better by ``name_discount`` (the description
+        repeats the generic word, which favours its name)."""
+        if " " in name:
+            return name  # "work gloves" is specific already
+        word = name
+        family = [
+            index
+            for index, other in enumerate(self.knowledge.vocabulary.names)
+            if other != name
+            and not self._people[index]
+            and (other.split()[-1] == word or _compound_of(other, word))
+            and not self._is_incidental(other, parsed)
+        ]
+        if not family:
+            return name
+        scores = self._use_scores(query)
+        best = max(family, key=lambda index: float(scores[index]))
+        own = self._name_index.get(name)
+        if own is not None and float(scores[own]) >= float(scores[best]) + self.params.name_discount:
+            return name
+        return self.knowledge.vocabulary.names[best]
 
     def _refines(self, noun: str) -> bool:
         """True when some context object refines the generic ``noun`` ("outfit", "jacket")."""
@@ -1284,6 +1320,21 @@ def _difficulty(parsed: ParsedInstruction) -> str:
             if word in _CANNOT and index + 1 < len(words):
                 return " ".join(["cannot", *words[index + 1 :]])
     return ""
+
+
+def _compound_of(name: str, word: str) -> bool:
+    """True for a one-word name that ends in ``word`` after a stem of 3 letters or more ("briefcase")."""
+    return " " not in name and name.endswith(word) and len(name) > len(word) + 2
+
+
+def _without_place(request: str) -> str:
+    """``request`` cut before its first place phrase ("what we hand out *at the door*", "something to
+    sit on *round the campfire*"): a place's words name where, not what."""
+    words = request.split()
+    for index in range(1, len(words) - 1):
+        if words[index] in _PLACE_WORDS and words[index + 1] in DETERMINERS:
+            return " ".join(words[:index])
+    return request
 
 
 def _is_place(words: list[str], start: int) -> bool:

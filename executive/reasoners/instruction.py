@@ -123,6 +123,8 @@ _TRIGGERS: tuple[tuple[tuple[str, ...], int], ...] = tuple(
         ("set up", 2),
     )
 )
+# Quantifiers that float after a subject: "the kids *each* need", "we *all* want".
+_FLOATING_QUANTIFIERS = frozenset({"each", "all", "both"})
 # "Where did I put my keys?": "where", an auxiliary, a subject and one of these verbs open a request.
 _WHERE_AUXILIARIES = frozenset(
     {"did", "do", "does", "have", "has", "had", "could", "can", "would", "should", "might", "may"}
@@ -291,6 +293,8 @@ class ItemRequest:
         description: the item's own words without articles, relative clause included
             (``"aid he walks with"``, ``"something cosy for his feet"``, ``"jacket that will
             keep her dry"``): what the grounding embeds to choose among objects.
+        appositive: what a following "the ... one" said of the item (``"hard one i carry to
+            meetings"`` in "the case, the hard one I carry to meetings"), ``""`` if nothing.
     """
 
     text: str
@@ -303,6 +307,7 @@ class ItemRequest:
     wear: bool = False
     purpose: str = ""
     description: str = ""
+    appositive: str = ""
 
 
 @dataclass(frozen=True)
@@ -420,6 +425,7 @@ class InstructionParser:
         purposes: list[str] = []
         previous: list[tuple[ItemRequest, tuple[int, int]]] = []
         earlier: list[_Clause] = []
+        distributed: set[int] = set()  # id() of the items of a clause that hands one to each
         for number, clause in enumerate(clauses):
             tokens, raw = _words(clause)
             purpose = purpose_phrase(tokens)
@@ -447,6 +453,8 @@ class InstructionParser:
                     requested_spans.append(span)
             previous = found
             for item, span in found:
+                if clause_distributes(tokens):
+                    distributed.add(id(item))
                 items.append(item)
                 requested_spans.append((span[0] + offset, span[1] + offset))
             earlier.append(_Clause(tokens, raw, mentions, offset))
@@ -464,7 +472,9 @@ class InstructionParser:
         if group is not None:
             # "There'll be eight of us; bring a mug for each person": one mug per member.
             items = [
-                replace(item, count=group) if item.count == 1 and is_distributive(item.text.split()) else item
+                replace(item, count=group)
+                if item.count == 1 and (is_distributive(item.text.split()) or id(item) in distributed)
+                else item
                 for item in items
             ]
         incidental = tuple(
@@ -584,19 +594,28 @@ class InstructionParser:
             if tuple(tokens[index : index + len(phrase)]) != phrase:
                 continue
             if strictness == 1 and (
-                previous in DETERMINERS or tokens[index + len(phrase) : index + len(phrase) + 1] == ["to"]
+                (previous in DETERMINERS and previous not in _FLOATING_QUANTIFIERS)
+                or tokens[index + len(phrase) : index + len(phrase) + 1] == ["to"]
             ):
                 continue  # "the need", "I need to measure" (a purpose, not an object)
             if strictness >= 2 and previous not in _IMPERATIVE_START:
                 continue
             if strictness == 3 and previous == "to":
                 continue
+            if strictness >= 2 and previous == "to" and index > 1 and tokens[index - 2] in INDEFINITE:
+                continue  # "something to *put* them in": the purpose of the item, not a request
             if phrase in _MOTIONS and _own_plan(tokens, index):
                 continue  # "I have to walk to the bus stop": where the speaker goes, not a request
             return len(phrase)
         where = _where_request(tokens, index)
         if where:
             return where
+        if (
+            tokens[index] in {"so", ","}
+            and tokens[index + 1 : index + 2] in (["something"], ["anything"])
+            and tokens[index + 2 : index + 3] in (["to"], ["for"])
+        ):
+            return 1  # "we'll want to read in the tent, so something to hang up for light"
         if tokens[index] == "for" and any(token in _SEARCH_VERBS for token in tokens[:index]):
             return 1
         return 0
@@ -620,6 +639,13 @@ class InstructionParser:
                     continue  # "... and check the shed for shears": the shed is where to look
                 following = chunks[number + 1][0] if number + 1 < len(chunks) else None
                 listed = following is not None and _starts_next_item(tokens, following)
+                if len(found) > listed_from and not found[-1][0].indefinite:
+                    apposition = _apposition(tokens, chunk_start, chunk_end, mentions)
+                    if apposition is not None:
+                        # "the round wooden board, the one we slice the cheese on": more words
+                        # about the item just named, not a second item.
+                        found[-1] = (_described_further(found[-1][0], *apposition), found[-1][1])
+                        continue
                 # An indefinite item's purpose runs on ("something to measure the pipe and the
                 # wall") unless a listed item follows ("something to dry off with and something to ...").
                 item = self._item(tokens, raw, chunk_start, chunk_end, mentions, run_on=not listed)
@@ -627,7 +653,16 @@ class InstructionParser:
                     continue
                 found.append(item)
                 if item[0].indefinite and not listed:
-                    return found  # the rest of the clause says what the indefinite item is for
+                    # The rest of the clause says what the indefinite item is for, up to another
+                    # "and something ...": "something to put them in and something to stick on".
+                    cut = _next_indefinite(tokens, chunk_start, len(tokens))
+                    while cut < len(tokens):
+                        more = self._item(tokens, raw, cut + 1, len(tokens), mentions)
+                        if more is None or not more[0].indefinite:
+                            break
+                        found.append(more)
+                        cut = _next_indefinite(tokens, cut + 1, len(tokens))
+                    return found
             found[listed_from:] = _share_relative_clause(found[listed_from:])
             index = chunks[-1][1] if chunks else start
             index = max(index, start)
@@ -845,6 +880,7 @@ class InstructionParser:
             # and where a clause with its own subject begins: "something to read *while he waits*".
             stop = self._place_start(tokens, index, len(tokens) if run_on else end)
             stop = _subordinate_start(tokens, index, stop)
+            stop = _next_indefinite(tokens, index, stop)
             rest = (
                 tokens[index + 1 : stop]
                 if state is None
@@ -857,7 +893,8 @@ class InstructionParser:
                 "",
                 count=count,
                 indefinite=True,
-                single=state is None and (tokens[index] in _SINGLE or pronoun_one),
+                single=state is None
+                and (tokens[index] in _SINGLE or pronoun_one or _free_relative(tokens, index, stop)),
                 wear=wear,
                 purpose=purpose_phrase(rest),
                 description=_describe(tokens[index:stop]),
@@ -967,21 +1004,40 @@ _GROUP_NOUNS = frozenset(
 
 
 def group_size(tokens: Sequence[str]) -> int | None:
-    """The size of the group an instruction speaks of ("eight of us", "three visitors"), if any."""
-    for index, token in enumerate(tokens[:-1]):
+    """The size of the group an instruction speaks of ("eight of us", "three visitors", "a table for
+    eight", "us both"), if any."""
+    for index, token in enumerate(tokens):
+        if token == "both" and {*tokens[index - 1 : index], *tokens[index + 1 : index + 3]} & _RECIPIENTS:
+            return 2  # "find us both our helmets", "both of you"
         number = parse_count(token)
         if number is None or number < 2:
             continue
-        after = tokens[index + 1]
+        after = tokens[index + 1] if index + 1 < len(tokens) else ""
         of_pronoun = after == "of" and index + 2 < len(tokens) and tokens[index + 2] in _RECIPIENTS
-        if after in _GROUP_NOUNS or of_pronoun:
+        for_number = index > 0 and tokens[index - 1] == "for" and after in _AFTER_FOR_NUMBER
+        if after in _GROUP_NOUNS or of_pronoun or for_number:
             return number
     return None
+
+
+# What may follow "a table for eight" when the number counts people, not hours or pages.
+_AFTER_FOR_NUMBER = frozenset({"", ",", "tonight", "today", "tomorrow", "please"})
 
 
 def is_distributive(tokens: Sequence[str]) -> bool:
     """Whether an item's words ask for one per member of a group ("a chair for each of them")."""
     return not _DISTRIBUTIVE.isdisjoint(pairwise(tokens)) or "apiece" in tokens
+
+
+def clause_distributes(tokens: Sequence[str]) -> bool:
+    """Whether a clause hands its items out one per member of a group: "the kids *each* need
+    something to sit on", "*every one of them* will want one", "find us *both* our helmets"."""
+    pairs = set(pairwise(tokens))
+    each = any(
+        token == "each" and (index + 1 == len(tokens) or tokens[index + 1] != "other")
+        for index, token in enumerate(tokens)
+    )
+    return each or ("every", "one") in pairs or "both" in tokens or "apiece" in tokens
 
 
 # Protective nouns that English also puts after the body part: "protection for the eyes" = "eye protection".
@@ -1135,7 +1191,13 @@ def _starts_next_item(tokens: list[str], chunk_start: int) -> bool:
     opens_phrase = chunk_start < len(tokens) and (
         tokens[chunk_start] in _ARTICLES or parse_count(tokens[chunk_start]) is not None
     )
-    return len(before) == 2 and before[0] in _STRANDED and opens_phrase
+    # "what lifts the van and *the wheel we keep for this*": a noun phrase with its own relative
+    # clause is a thing asked for, not more of the purpose.
+    relative = opens_phrase and bool(_OWN_RELATIVE & set(tokens[chunk_start + 2 : chunk_start + 4]))
+    return (len(before) == 2 and before[0] in _STRANDED and opens_phrase) or relative
+
+
+_OWN_RELATIVE = frozenset({"that", "which", "we", "i", "you", "they"})
 
 
 _ARTICLES = frozenset({"a", "an", "the", "some", "any", "my", "his", "her", "their", "our", "your", "its"})
@@ -1171,6 +1233,34 @@ def _share_relative_clause(
             item = replace(item, description=" ".join([*item.head.split(), *clause]))
         shared.append((item, span))
     return [*shared, listed[-1]]
+
+
+def _apposition(
+    tokens: list[str], start: int, end: int, mentions: list[Mention]
+) -> tuple[tuple[str, ...], str] | None:
+    """``(adjectives, description)`` of a chunk "the [adjectives] one(s) ..." that says more about the
+    item before it ("the case, *the hard one I carry to meetings*"), else None."""
+    if end - start < 2 or tokens[start] != "the":
+        return None
+    position = start + 1
+    while position < end and tokens[position] not in {"one", "ones"}:
+        if _inside(position, mentions) or tokens[position] in DETERMINERS or tokens[position] == "not":
+            return None
+        position += 1
+    if position >= end or position - start > 3:
+        return None
+    adjectives = tuple(word for word in tokens[start + 1 : position] if word not in VAGUE)
+    return adjectives, _describe(tokens[start:end])
+
+
+def _described_further(item: ItemRequest, adjectives: tuple[str, ...], description: str) -> ItemRequest:
+    """``item`` with an apposition's adjectives among its attributes and its words in its description."""
+    return replace(
+        item,
+        attributes=tuple(dict.fromkeys([*item.attributes, *adjectives])),
+        description=f"{item.description}, {description}",
+        appositive=description,
+    )
 
 
 def _describe(words: list[str]) -> str:
@@ -1253,6 +1343,24 @@ def _subordinate_start(tokens: list[str], start: int, stop: int) -> int:
     begins in ``(start, stop)``, else ``stop``; "while cooking" (no subject) stays in the purpose."""
     for index in range(start + 1, stop - 1):
         if tokens[index] in _SUBORDINATORS and tokens[index + 1] in _CLAUSE_SUBJECTS:
+            return index
+    return stop
+
+
+def _free_relative(tokens: list[str], index: int, stop: int) -> bool:
+    """True for "what" opening a clause about one object ("what keeps him by my side", "what I clean
+    up after him with"), not about a set ("what I need for the trip", "what we'll want")."""
+    return tokens[index] == "what" and not _NEED_WORDS & set(tokens[index + 1 : min(stop, index + 5)])
+
+
+_NEED_WORDS = frozenset({"need", "needs", "needed", "require", "requires", "want", "wants", "should"})
+
+
+def _next_indefinite(tokens: list[str], start: int, stop: int) -> int:
+    """Where "and something ..." (a separator, then an indefinite word) begins in ``(start, stop)``,
+    else ``stop``: the next listed item ends the purpose of the one before."""
+    for index in range(start + 1, stop - 1):
+        if tokens[index] in _SEPARATORS and tokens[index + 1] in INDEFINITE:
             return index
     return stop
 

@@ -23,6 +23,8 @@ import numpy.typing as npt
 
 FloatArray = npt.NDArray[np.float64]
 IntArray = npt.NDArray[np.int64]
+CountTable = npt.NDArray[np.int32] | npt.NDArray[np.int64]
+"""Cumulative encoded counts (int32 where they fit, else int64)."""
 BoolGrid = npt.NDArray[np.bool_]
 
 # Slack, in cells, so that coordinates that are exactly integers up to float rounding still count
@@ -73,8 +75,8 @@ class SegmentChecker:
         self._unknown = unknown
         self._spacing = max(float(sample_spacing), 1.0)
         # Row r of _rows is [0, cumsum(row r)]: column m holds the sum of the cells left of m.
-        self._rows = np.zeros((h, w + 1), dtype=self._dtype)
-        self._cols = np.zeros((w, h + 1), dtype=self._dtype)
+        self._rows = _count_table((h, w + 1), self._dtype is np.int64)
+        self._cols = _count_table((w, h + 1), self._dtype is np.int64)
         vals = self._encoded(slice(0, h), slice(0, w))
         np.cumsum(vals, axis=1, out=self._rows[:, 1:])
         np.cumsum(vals.T, axis=1, out=self._cols[:, 1:])
@@ -182,6 +184,11 @@ class SegmentChecker:
         if not allow_unknown:
             ok &= c.unknown == 0
         return ok
+
+
+def _count_table(shape: tuple[int, int], wide: bool) -> CountTable:
+    """Zeros of ``shape``, int64 when ``wide`` else int32."""
+    return np.zeros(shape, dtype=np.int64) if wide else np.zeros(shape, dtype=np.int32)
 
 
 def _resum(

@@ -840,3 +840,20 @@ def test_a_described_thing_is_chosen_by_its_description(reasoner: EmbeddedReason
     assert _names(plan) == {"wreath"}  # not the Christmas context's other defaults
     plan = reasoner.decompose("Bring my laptop from the study, and the little thing I click with.", EMPTY)
     assert _names(plan) == {"laptop", "mouse"}
+
+
+def test_a_described_generic_noun_becomes_the_name_of_its_kind(reasoner: EmbeddedReasoner) -> None:
+    # "board" and "case" end several names; the words about them choose, the adjectives stay.
+    plan = reasoner.decompose("Hand me the big wooden board, the one I chop the onions on.", EMPTY)
+    assert [(t.name, t.attributes) for t in plan.targets] == [("cutting board", ["big", "wooden"])]
+    plan = reasoner.decompose("Bring the grey case, the small one my pencils live in.", EMPTY)
+    assert [(t.name, t.attributes) for t in plan.targets] == [("pencil case", ["grey", "small"])]
+    # A specific name stays as it is, and so does a generic one nothing more is said of.
+    assert _names(reasoner.decompose("Bring the case.", EMPTY)) == {"case"}
+
+
+def test_several_requests_of_one_clause_each_get_their_own_object(reasoner: EmbeddedReasoner) -> None:
+    plan = reasoner.decompose("I need something to wrap the present in and something to tie it with.", EMPTY)
+    assert _names(plan) == {"wrapping paper", "ribbon"}
+    plan = reasoner.decompose("We're off on a bike ride; find us both something to protect our heads.", EMPTY)
+    assert [(t.name, t.count) for t in plan.targets] == [("bike helmet", 2)]

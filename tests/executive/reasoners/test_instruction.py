@@ -9,6 +9,7 @@ from executive.reasoners.instruction import (
     InstructionParser,
     ItemRequest,
     ParsedInstruction,
+    clause_distributes,
     colours_agree,
     group_size,
     is_distributive,
@@ -552,3 +553,69 @@ def test_a_vague_head_with_a_description_asks_like_something(parser: Instruction
     assert _items(parsed) == [("laptop", (), 1)]
     request = next(item for item in parsed.items if item.indefinite)
     assert request.single and request.description.startswith("little thing i click with")
+
+
+def test_the_adjective_one_after_an_item_says_more_about_it(parser: InstructionParser) -> None:
+    parsed = parser.parse("Fetch the brown satchel, the old one I take to lectures, not the new bag.")
+    assert len(parsed.items) == 1
+    (item,) = parsed.items
+    assert item.attributes == ("brown", "old")
+    assert item.appositive == "old one i take to lectures"
+    assert item.description.endswith(", old one i take to lectures")
+    # Without an item before it, "the one for ..." still asks like "something for ...".
+    (request,) = parser.parse("Find me the one for cutting paper.").items
+    assert request.indefinite and request.single and request.appositive == ""
+
+
+def test_a_floating_quantifier_before_need_keeps_the_request(parser: InstructionParser) -> None:
+    (item,) = parser.parse("The boys each need something to write with.").items
+    assert item.indefinite and item.purpose == "to write with"
+    (item,) = parser.parse("We all want something to drink.").items
+    assert item.indefinite
+    assert parser.parse("Each need is different.").items == ()
+
+
+def test_one_each_when_the_clause_hands_items_out(parser: InstructionParser) -> None:
+    parsed = parser.parse("Four guests are staying over and they each need something to sleep on.")
+    assert [(item.indefinite, item.count) for item in parsed.items] == [(True, 4)]
+    assert _items(parser.parse("Dinner is for six tonight. Bring a plate for every one of them.")) == [
+        ("plate", (), 6)
+    ]
+    assert [item.count for item in parser.parse("Find us both a raincoat.").items] == [2]
+    # Without a distributive word the group is no count.
+    assert [item.count for item in parser.parse("Four guests are here; bring a teapot.").items] == [1]
+    assert group_size(["a", "table", "for", "eight"]) == 8 and group_size(["us", "both"]) == 2
+    assert group_size(["for", "two", "hours"]) is None
+    assert clause_distributes(["they", "each", "need", "one"])
+    assert not clause_distributes(["they", "help", "each", "other"])
+
+
+def test_and_something_ends_the_purpose_of_the_item_before(parser: InstructionParser) -> None:
+    parsed = parser.parse("I need something to wrap the present in and something to tie it with.")
+    assert [(item.indefinite, item.purpose) for item in parsed.items] == [
+        (True, "to wrap the present in"),
+        (True, "to tie it with"),
+    ]
+    # "put" after "something to" is the purpose's verb, not a second request.
+    (item,) = parser.parse("Bring something to put the pens in.").items
+    assert item.purpose == "to put the pens in"
+
+
+def test_a_verbless_so_something_to_clause_is_a_request(parser: InstructionParser) -> None:
+    parsed = parser.parse("It gets dark early at the cabin, so something to light the way.")
+    assert [(item.indefinite, item.purpose) for item in parsed.items] == [(True, "to light the way")]
+
+
+def test_what_with_its_own_verb_asks_for_one_object(parser: InstructionParser) -> None:
+    (item,) = parser.parse("Bring me what opens the garage door.").items
+    assert item.indefinite and item.single
+    (item,) = parser.parse("Bring me what I need for the trip.").items
+    assert item.indefinite and not item.single
+
+
+def test_a_noun_phrase_with_its_own_relative_clause_is_a_listed_item(parser: InstructionParser) -> None:
+    parsed = parser.parse("Bring me what holds the door open and the key we hide under the mat.")
+    assert [(item.indefinite, item.name) for item in parsed.items] == [(True, None), (False, "keys")]
+    # An article phrase without one stays in the purpose: "the wall" is measured too.
+    (item,) = parser.parse("Find something to measure the pipe and the wall.").items
+    assert item.purpose == "to measure the pipe and the wall"
