@@ -208,6 +208,13 @@ class Grounding:
     contexts: list[ContextMatch] = field(default_factory=list)
     notes: list[str] = field(default_factory=list)
 
+    def keep(self, targets: list[Target], note: str) -> None:
+        """Keep only ``targets`` (a subset of :attr:`targets`), noting why."""
+        self.targets = list(targets)
+        kept = {normalise_name(target.name) for target in targets}
+        self.room_hints = {key: hint for key, hint in self.room_hints.items() if key in kept}
+        self.notes.append(note)
+
     def add(self, target: Target, room_hint: str | None, note: str) -> None:
         """Add ``target`` unless a target of that name exists (then keep the larger count)."""
         key = normalise_name(target.name)
@@ -559,6 +566,10 @@ class EmbeddedReasoner:
                     uses = np.maximum(uses, self._use_scores(gist))
                 name_scores = np.maximum(name_scores - self.params.name_discount, uses)
                 self._ground_unknown_concept(parsed, name_scores, single, grounding)
+        wanted = [target for target in grounding.targets if target.name not in parsed.ruled_out]
+        if wanted and len(wanted) < len(grounding.targets):
+            # "the stuff I lather on my chin. Not the razor, I've got that."
+            grounding.keep(wanted, f"ruled out by the speaker: {', '.join(parsed.ruled_out)}")
         if not grounding.targets:
             # Nothing asked for and nothing retrieved ("the wifi router needs a reboot"): the object
             # the instruction is about is where the robot should go, better than no plan at all.
@@ -603,8 +614,10 @@ class EmbeddedReasoner:
         """
         params = self.params
         own_words = tokenize(own) if own else list(parsed.tokens)
+        # A word right after its subject is a verb ("the pointy thing I *thread*"), no object's name.
+        said = relative_verbs(own_words) if own else []
         terms = [(word, params.context_word_weight) for word in content_stems(parsed.tokens)]
-        terms += [(word, 1.0) for word in content_stems(own_words)]
+        terms += [(word, 1.0) for word in content_stems([w for w in own_words if w not in said])]
         verbs = purpose_verbs(own_words) or (purpose_verbs(list(parsed.tokens)) if not own else [])
         verb_terms = [(stem(verb), params.verb_weight) for verb in verbs]
         # What the request acts on ("keeps *coffee* hot") names no instrument: only uses count it.
@@ -1454,6 +1467,19 @@ def purpose_verbs(words: list[str]) -> list[str]:
         for word, following in itertools.pairwise(words)
         if word == "to" and following not in STOP_WORDS and following.isalpha()
     ]
+
+
+def relative_verbs(words: list[str]) -> list[str]:
+    """The verbs of the relative clauses in ``words``: the content word after a subject pronoun
+    (``"the thing I *thread*"``, ``"the one you *pull* out"``)."""
+    return [
+        following
+        for word, following in itertools.pairwise(words)
+        if word in _RELATIVE_SUBJECTS and following not in STOP_WORDS and following.isalpha()
+    ]
+
+
+_RELATIVE_SUBJECTS = frozenset({"i", "we", "you", "he", "she", "they"})
 
 
 def _mean_row(vectors: Vectors) -> Vectors:

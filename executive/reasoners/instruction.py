@@ -43,6 +43,7 @@ _TRIGGERS: tuple[tuple[tuple[str, ...], int], ...] = tuple(
         ("bring", 0),
         ("grab", 0),
         ("get", 0),
+        ("get out", 0),
         ("retrieve", 0),
         ("pick up", 0),
         ("look for", 0),
@@ -323,6 +324,8 @@ class ParsedInstruction:
         mentions: vocabulary names found in ``tokens``.
         incidental: canonical names mentioned but not requested ("pipe" in "measure a pipe").
         purposes: each clause's purpose phrase ("to play a round of tennis"), where it has one.
+        ruled_out: canonical names the speaker says are not wanted ("not the razor", "no knives
+            or forks needed").
     """
 
     text: str
@@ -333,6 +336,7 @@ class ParsedInstruction:
     mentions: tuple[Mention, ...]
     incidental: tuple[str, ...]
     purposes: tuple[str, ...] = ()
+    ruled_out: tuple[str, ...] = ()
 
     @property
     def has_specific_items(self) -> bool:
@@ -382,6 +386,10 @@ class _Clause:
 
 # Pronouns that refer back to an object named before: "please find it", "bring them here".
 _REFERRING = frozenset({"it", "them", "those", "these"})
+ANAPHORIC_ONE = "one"
+"""The head of an item that is the pronoun "one" ("get me one from the fridge") until resolved."""
+# What may follow an anaphoric "one": a place or the end ("one from the fridge", "one for me").
+_AFTER_ONE = frozenset({"from", "in", "out", "off", "on", "at", "by", "over", "for", "too", "as", "please"})
 
 
 def _before(mentions: list[Mention], end: int) -> list[Mention]:
@@ -426,6 +434,7 @@ class InstructionParser:
         previous: list[tuple[ItemRequest, tuple[int, int]]] = []
         earlier: list[_Clause] = []
         distributed: set[int] = set()  # id() of the items of a clause that hands one to each
+        ruled: list[str] = []
         for number, clause in enumerate(clauses):
             tokens, raw = _words(clause)
             purpose = purpose_phrase(tokens)
@@ -436,6 +445,13 @@ class InstructionParser:
             clause_room = self._room_hint(tokens, mentions)
             room_hint = room_hint or clause_room
             found = self._clause_items(tokens, raw, mentions) or _appearance_request(tokens)
+            if not found and number in questions:
+                found = _what_question(tokens)  # "What can I roll it on?" asks for something
+            if not found:
+                found = self._described_phrase(tokens, raw, mentions)
+            if not found and "please" in tokens[-1:] and tokens[0] in _ARTICLES:
+                # "My costume from the drawer and the goggles, please.": a verbless polite request.
+                found = self._list_items(tokens[:-1], raw[:-1], mentions)
             if not found and number in elaborations and _is_state_request(previous):
                 # "Get Maria ready: an umbrella, a jacket and boots": the list says what "ready" means.
                 found = self._list_items(tokens, raw, mentions)
@@ -451,12 +467,14 @@ class InstructionParser:
                     item, span = antecedent
                     items.append(item)
                     requested_spans.append(span)
+            found = self._resolve_one(found, earlier)
             previous = found
             for item, span in found:
                 if clause_distributes(tokens):
                     distributed.add(id(item))
                 items.append(item)
                 requested_spans.append((span[0] + offset, span[1] + offset))
+            ruled.extend(ruled_out(tokens, mentions))
             earlier.append(_Clause(tokens, raw, mentions, offset))
             all_tokens.extend(tokens)
             all_mentions.extend(Mention(m.start + offset, m.end + offset, m.canonical) for m in mentions)
@@ -494,6 +512,7 @@ class InstructionParser:
             mentions=tuple(all_mentions),
             incidental=incidental,
             purposes=tuple(purposes),
+            ruled_out=tuple(dict.fromkeys(ruled)),
         )
 
     def caption_subject(self, caption: str) -> CaptionSubject:
@@ -602,6 +621,8 @@ class InstructionParser:
                 continue
             if strictness == 3 and previous == "to":
                 continue
+            if phrase == ("get", "out") and tokens[index + 2 : index + 3] == ["of"]:
+                continue  # "get out of the rain": not "get out the good plates"
             if strictness >= 2 and previous == "to" and index > 1 and tokens[index - 2] in INDEFINITE:
                 continue  # "something to *put* them in": the purpose of the item, not a request
             if phrase in _MOTIONS and _own_plan(tokens, index):
@@ -791,6 +812,33 @@ class InstructionParser:
             chunks.append((chunk_start, len(tokens)))
         return chunks
 
+    def _resolve_one(
+        self, found: list[tuple[ItemRequest, tuple[int, int]]], earlier: list[_Clause]
+    ) -> list[tuple[ItemRequest, tuple[int, int]]]:
+        """``found`` with each anaphoric "one" replaced by the object an earlier clause names, or
+        dropped when no earlier clause names one."""
+        resolved = []
+        for item, span in found:
+            if item.head != ANAPHORIC_ONE or item.name is not None:
+                resolved.append((item, span))
+                continue
+            antecedent = self._antecedent(earlier)
+            if antecedent is not None and antecedent[0].name is not None:
+                resolved.append((replace(antecedent[0], count=item.count), span))
+        return resolved
+
+    def _described_phrase(
+        self, tokens: list[str], raw: list[str], mentions: list[Mention]
+    ) -> list[tuple[ItemRequest, tuple[int, int]]]:
+        """A verbless clause that is one described thing ("the stuff I lather on my chin"), as a
+        request for it; [] for any other clause."""
+        if len(tokens) < 3 or tokens[0] not in _ARTICLES:
+            return []
+        found = self._item(tokens, raw, 0, len(tokens), mentions, run_on=False)
+        if found is None or not found[0].indefinite or tokens[2] not in _OWN_RELATIVE:
+            return []
+        return [(replace(found[0], single=True), found[1])]
+
     def _is_name(self, word: str, index: int) -> bool:
         """A capitalised word inside a clause that is no object name: a person ("Rob")."""
         return index > 0 and word[:1].isupper() and self.vocabulary.lookup(word) is None
@@ -865,11 +913,17 @@ class InstructionParser:
                 break
             index += 1
         text = " ".join(tokens[start:end])
+        if index > start and tokens[index - 1] == "one" and (index >= end or tokens[index] in _AFTER_ONE):
+            # "I fancy an egg. Get me *one* from the fridge": one more of the object named before.
+            return ItemRequest(text, None, ANAPHORIC_ONE, count=count), (index - 1, index)
         if index >= end:
             return None
         if tokens[index] in _MODAL_NAMES and index + 1 < end and tokens[index + 1] in _MODAL_FOLLOWERS:
             return None  # "..., can you help?": a clause, not a noun phrase
         in_name = any(m.start == index and m.end > index + 1 for m in mentions)
+        needs = start > 0 and tokens[start - 1] in {"need", "needs"}
+        if needs and _is_gerund(tokens[index], mentions, index):
+            return None  # "the pallet needs *shifting*": something to do, not an object
         destination = self._packing_destination(tokens, raw, start, index, end, mentions)
         if destination is not None:
             return destination
@@ -1345,6 +1399,85 @@ def _subordinate_start(tokens: list[str], start: int, stop: int) -> int:
         if tokens[index] in _SUBORDINATORS and tokens[index + 1] in _CLAUSE_SUBJECTS:
             return index
     return stop
+
+
+def ruled_out(tokens: Sequence[str], mentions: Sequence[Mention]) -> tuple[str, ...]:
+    """The names the words rule out: a noun phrase right after "not" ("*not the razor*, I have it",
+    "not the chunky mugs"), or a list after "no" that ends on "needed" ("*no knives or forks* needed")."""
+    names: list[str] = []
+    for mention in mentions:
+        position = mention.start - 1
+        while position >= 0 and tokens[position] in DETERMINERS:
+            position -= 1
+        # Up to two describing words before the name: "not the *big blue* bag".
+        described = position
+        while described >= 0 and mention.start - described <= 3 and tokens[described].isalpha():
+            if tokens[described] in {"not", "no"}:
+                break
+            described -= 1
+        opener = described if described >= 0 and tokens[described] in {"not", "no"} else position
+        if opener < 0 or (opener > 0 and tokens[opener - 1] not in _BEFORE_NOT):
+            continue  # "I do *not* have a towel" negates a verb, it rules nothing out
+        needed = tokens[opener] == "no" and _needed_after(tokens, mention.end, mentions)
+        if tokens[opener] == "not" or needed:
+            names.append(mention.canonical)
+    return tuple(dict.fromkeys(names))
+
+
+def _needed_after(tokens: Sequence[str], end: int, mentions: Sequence[Mention]) -> bool:
+    """True when "needed" (or "necessary", "required") follows ``end``, past the other names of a list."""
+    position = end
+    while position < len(tokens):
+        if tokens[position] in _NEEDED:
+            return True
+        inside = next((m for m in mentions if m.start == position), None)
+        if inside is not None:
+            position = inside.end
+        elif tokens[position] in {"or", "and", ","} or tokens[position] in DETERMINERS:
+            position += 1
+        else:
+            return False
+    return False
+
+
+_NEEDED = frozenset({"needed", "necessary", "required", "wanted"})
+# What may come before a "not" that opens a phrase ("..., *not* the mugs", "but not the knife").
+_BEFORE_NOT = frozenset({",", "and", "but", "or", "just", "only", "so", ";"})
+
+
+def _what_question(tokens: list[str]) -> list[tuple[ItemRequest, tuple[int, int]]]:
+    """A question "what can I roll it on?", "what's missing on top?" as a request for one object
+    ("something I can roll it on"); [] for other questions."""
+    if len(tokens) < 3 or tokens[0] not in {"what", "what's"}:
+        return []
+    if tokens[0] == "what" and tokens[1] not in _QUESTION_AUXILIARIES:
+        return []
+    rest = tokens[1:]
+    if tokens[0] == "what's":
+        words = ["something", *rest]  # "something missing on top"
+    elif rest[1] in _CLAUSE_SUBJECTS:
+        words = ["something", rest[1], rest[0], *rest[2:]]  # "something I can roll it on"
+    else:
+        words = ["something", "that", *rest]  # "something that should go by the bowls"
+    item = ItemRequest(
+        " ".join(tokens),
+        None,
+        "",
+        indefinite=True,
+        single=True,
+        purpose=purpose_phrase(rest),
+        description=_describe(words),
+    )
+    return [(item, (0, 1))]
+
+
+# "What *can* I roll it on?", "what *should* go by the bowls?": the question asks for an object.
+_QUESTION_AUXILIARIES = frozenset({"can", "could", "should", "would", "will", "might", "goes", "is", "do"})
+
+
+def _is_gerund(word: str, mentions: list[Mention], index: int) -> bool:
+    """True for an -ing word that names no object: "shifting" in "the pallet needs shifting"."""
+    return len(word) > 5 and word.endswith("ing") and word not in INDEFINITE and not _inside(index, mentions)
 
 
 def _free_relative(tokens: list[str], index: int, stop: int) -> bool:

@@ -214,7 +214,7 @@ contexts:
       - "afternoon tea"
     objects:
       - {name: kettle, is_a: [kettle]}
-      - {name: teacup, is_a: [cup, mug]}
+      - {name: teacup, is_a: [cup]}
     room_hint: kitchen
 
   - name: garage tools

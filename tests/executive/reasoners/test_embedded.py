@@ -857,3 +857,10 @@ def test_several_requests_of_one_clause_each_get_their_own_object(reasoner: Embe
     assert _names(plan) == {"wrapping paper", "ribbon"}
     plan = reasoner.decompose("We're off on a bike ride; find us both something to protect our heads.", EMPTY)
     assert [(t.name, t.count) for t in plan.targets] == [("bike helmet", 2)]
+
+
+def test_what_the_speaker_rules_out_is_no_target(reasoner: EmbeddedReasoner) -> None:
+    plan = reasoner.decompose("The shelf with my shaving things: the stuff I lather on. Not the razor.", EMPTY)
+    assert "razor" not in _names(plan) and _names(plan)
+    plan = reasoner.decompose("I'm off shaving; bring the razor.", EMPTY)
+    assert "razor" in _names(plan)  # nothing ruled out: the shaving context stands

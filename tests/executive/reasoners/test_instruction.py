@@ -619,3 +619,60 @@ def test_a_noun_phrase_with_its_own_relative_clause_is_a_listed_item(parser: Ins
     # An article phrase without one stays in the purpose: "the wall" is measured too.
     (item,) = parser.parse("Find something to measure the pipe and the wall.").items
     assert item.purpose == "to measure the pipe and the wall"
+
+
+def test_a_what_question_asks_for_one_object(parser: InstructionParser) -> None:
+    (item,) = parser.parse("The crate is too heavy to lift. What can I stand on?").items
+    assert item.indefinite and item.single and item.description == "something i can stand on"
+    (item,) = parser.parse("What's missing from the toolbox?").items
+    assert item.description == "something missing from the toolbox"
+    (item,) = parser.parse("What should go next to the plates?").items
+    assert item.description == "something that should go next to the plates"
+    # "what" before a noun, or outside a question, asks for nothing.
+    assert parser.parse("What time is it?").items == ()
+    assert parser.parse("What a lovely day.").items == ()
+
+
+def test_needs_with_a_gerund_is_something_to_do(parser: InstructionParser) -> None:
+    parsed = parser.parse("The carpet needs cleaning before the party.")
+    assert all(item.head != "cleaning" for item in parsed.items)
+    (item,) = parser.parse("The shelf needs something to hold it up.").items
+    assert item.indefinite  # "something" ends in -ing but is no gerund
+
+
+def test_a_verbless_described_thing_is_asked_for(parser: InstructionParser) -> None:
+    parsed = parser.parse("The kitchen drawer, the middle one: the stuff we wrap the sandwiches in.")
+    (item,) = parsed.items
+    assert item.indefinite and item.single and "wrap the sandwiches in" in item.description
+
+
+def test_a_verbless_list_ending_on_please_is_a_request(parser: InstructionParser) -> None:
+    assert _items(parser.parse("My reading glasses and the blue notebook, please.")) == [
+        ("reading glasses", (), 1),
+        ("notebook", ("blue",), 1),
+    ]
+    assert parser.parse("Thanks, please.").items == ()
+
+
+def test_an_anaphoric_one_is_one_more_of_the_object_named_before(parser: InstructionParser) -> None:
+    parsed = parser.parse("I could murder a banana. Get me one from the kitchen, and a napkin.")
+    assert [item.name for item in parsed.items] == ["banana", "napkin"]
+    # With nothing named before, the pronoun asks for nothing.
+    assert [item.name for item in parser.parse("Get me one from the kitchen, and a napkin.").items] == [
+        "napkin"
+    ]
+
+
+def test_get_out_fetches_unless_it_is_get_out_of(parser: InstructionParser) -> None:
+    assert [item.name for item in parser.parse("Could you get out the good plates?").items] == ["plate"]
+    assert [item.name for item in parser.parse("Get out of the rain and find an umbrella.").items] == [
+        "umbrella"
+    ]
+
+
+def test_what_the_speaker_rules_out(parser: InstructionParser) -> None:
+    assert parser.parse("Bring my satchel, not the big backpack.").ruled_out == ("backpack",)
+    assert parser.parse("Soup tonight: just spoons; no knives or forks needed.").ruled_out == ("knife", "fork")
+    # A negated verb and a depleted stock rule nothing out.
+    assert parser.parse("I do not have a towel, bring one.").ruled_out == ()
+    assert parser.parse("There is no milk left.").ruled_out == ()
