@@ -276,24 +276,31 @@ class DirectEncoder:
     those of ``SentenceTransformer.encode(..., normalize_embeddings=True)`` up to float rounding
     (the batches differ, so padding does too).
 
+    The texts are sorted by token count and cut into the batches that cost least (see
+    :func:`padded_batches`): on this CPU a forward pass costs about as much as 16 padded tokens
+    before it computes anything, so one long clause and six short phrases go as two passes.
+
     Args:
         model: a loaded ``SentenceTransformer``.
+        pass_overhead_tokens: the fixed cost of one forward pass, in padded tokens' worth.
     """
 
-    def __init__(self, model: Any) -> None:
+    def __init__(self, model: Any, pass_overhead_tokens: int = 16) -> None:
         self.model = model
+        self.pass_overhead_tokens = pass_overhead_tokens
 
     def encode(self, sentences: list[str], **kwargs: Any) -> Vectors:
         """``(len(sentences), D)`` float32 vectors; ``batch_size`` (count) is the only option read."""
         import torch
 
         batch_size = int(kwargs.get("batch_size", 64))
-        # Batches of similar length waste less padding.
-        order = sorted(range(len(sentences)), key=lambda index: len(sentences[index]))
+        lengths = [len(ids) for ids in self.model.tokenizer(list(sentences))["input_ids"]]
+        order = sorted(range(len(sentences)), key=lambda index: (lengths[index], index))
+        cuts = padded_batches([lengths[index] for index in order], batch_size, self.pass_overhead_tokens)
         result = np.empty((len(sentences), 0), dtype=np.float32)
         with torch.inference_mode():
-            for first in range(0, len(order), batch_size):
-                chunk = order[first : first + batch_size]
+            for first, stop in cuts:
+                chunk = order[first:stop]
                 features = self.model.preprocess([sentences[index] for index in chunk])
                 features = {
                     name: value.to(self.model.device) if isinstance(value, torch.Tensor) else value
@@ -304,6 +311,26 @@ class DirectEncoder:
                     result = np.empty((len(sentences), vectors.shape[1]), dtype=np.float32)
                 result[chunk] = vectors
         return result
+
+
+def padded_batches(lengths: Sequence[int], batch_size: int, overhead: int) -> list[tuple[int, int]]:
+    """Cut ascending ``lengths`` (tokens per text) into ``[first, stop)`` batches of at most
+    ``batch_size`` texts that minimise the total cost, a batch costing ``overhead`` plus its texts
+    times its longest length (every text is padded to it)."""
+    n = len(lengths)
+    best = [0.0] + [float("inf")] * n  # best[j]: least cost of the first j texts
+    cut = [0] * (n + 1)
+    for stop in range(1, n + 1):
+        for first in range(max(0, stop - batch_size), stop):
+            cost = best[first] + overhead + (stop - first) * lengths[stop - 1]
+            if cost < best[stop]:
+                best[stop], cut[stop] = cost, first
+    batches = []
+    stop = n
+    while stop > 0:
+        batches.append((cut[stop], stop))
+        stop = cut[stop]
+    return batches[::-1]
 
 
 class TextEmbedder(_CachingEmbedder):

@@ -23,6 +23,7 @@ from skills.embeddings import (
     cosine,
     disk_cache_from_environment,
     minilm_model_path,
+    padded_batches,
     shared_embedder,
 )
 
@@ -117,6 +118,29 @@ def test_the_direct_encoder_matches_sentence_transformers(minilm: TextEmbedder) 
     np.testing.assert_allclose(minilm.embed_bank(texts), reference, atol=1e-5)
     np.testing.assert_allclose(minilm.embed(texts), reference, atol=1e-5)
     assert cosine(minilm.embed(texts[:1]), minilm.embed_bank(texts))[0, 0] == pytest.approx(1.0, abs=1e-5)
+
+
+def test_the_direct_encoder_gives_the_same_vectors_however_it_cuts_the_batches(minilm: TextEmbedder) -> None:
+    encoder = minilm.encoder
+    assert isinstance(encoder, DirectEncoder)
+    texts = ["fridge", "a long clause about a soft-boiled egg and the little gadget that times it", "a towel"]
+    one_pass = DirectEncoder(encoder.model, pass_overhead_tokens=10**6).encode(texts)
+    per_text = DirectEncoder(encoder.model, pass_overhead_tokens=0).encode(texts)
+    np.testing.assert_allclose(encoder.encode(texts), one_pass, atol=1e-5)
+    np.testing.assert_allclose(per_text, one_pass, atol=1e-5)
+
+
+def test_padded_batches_trade_passes_against_padding() -> None:
+    # One long text among short ones: two passes beat padding everything to its length.
+    assert padded_batches([3, 7, 7, 9, 30], 64, 16) == [(0, 4), (4, 5)]
+    # A free pass: one per text; a costly pass: one in all.
+    assert padded_batches([3, 7, 9], 64, 0) == [(0, 1), (1, 2), (2, 3)]
+    assert padded_batches([3, 7, 30], 64, 1000) == [(0, 3)]
+    # Never more than batch_size texts in a pass, and every text in exactly one batch.
+    batches = padded_batches([5] * 10, 4, 1000)
+    assert all(stop - first <= 4 for first, stop in batches)
+    assert [index for first, stop in batches for index in range(first, stop)] == list(range(10))
+    assert padded_batches([], 8, 16) == []
 
 
 # ------------------------------------------------------------------------------- wrapper, no model
