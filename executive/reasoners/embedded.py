@@ -458,7 +458,13 @@ class EmbeddedReasoner:
         # stated goal ("to tighten a bolt") is embedded on its own, to choose objects by use.
         described = [item for item in parsed.items if _has_description(item)]
         goals = _goals(parsed)
-        extra = [plain_words(item.description) for item in described]
+        # What an indefinite request is, not where it is: "anything better *in the car*".
+        extra = [
+            _without_bare_place(plain_words(item.description))
+            if item.indefinite
+            else plain_words(item.description)
+            for item in described
+        ]
         extra += [f"an object used {plain_words(goal)}" for goal in goals]
         vectors = self.embedder.embed(clauses + unknown + purpose_texts + extra)
         clause_vectors = vectors[: len(clauses)]
@@ -1348,6 +1354,17 @@ def _without_place(request: str) -> str:
         if words[index] in _PLACE_WORDS and words[index + 1] in DETERMINERS:
             return " ".join(words[:index])
     return request
+
+
+def _without_bare_place(request: str) -> str:
+    """``request`` without a place phrase that follows no verb ("anything better *in the car*"), as
+    it is otherwise; a place after a verb is part of the purpose ("something to stick *in the
+    corner*", "what we hand out *at the door*")."""
+    cut = _without_place(request)
+    before = cut.split()
+    if cut == request or "to" in before or _RELATIVE_SUBJECTS & set(before):
+        return request
+    return cut
 
 
 def _is_place(words: list[str], start: int) -> bool:

@@ -832,10 +832,10 @@ class InstructionParser:
     ) -> list[tuple[ItemRequest, tuple[int, int]]]:
         """A verbless clause that is one described thing ("the stuff I lather on my chin"), as a
         request for it; [] for any other clause."""
-        if len(tokens) < 3 or tokens[0] not in _ARTICLES:
+        if len(tokens) < 4 or tokens[0] not in _ARTICLES | {"that", "this"}:
             return []
         found = self._item(tokens, raw, 0, len(tokens), mentions, run_on=False)
-        if found is None or not found[0].indefinite or tokens[2] not in _OWN_RELATIVE:
+        if found is None or not found[0].indefinite or len(found[0].description.split()) < 4:
             return []
         return [(replace(found[0], single=True), found[1])]
 

@@ -18,6 +18,7 @@ from executive.reasoners.embedded import (
     _cue_present,
     _object_referent,
     _quoted_first,
+    _without_bare_place,
     _without_modified_cues,
 )
 from executive.reasoners.knowledge import Context, ContextObject, default_knowledge
@@ -864,3 +865,11 @@ def test_what_the_speaker_rules_out_is_no_target(reasoner: EmbeddedReasoner) -> 
     assert "razor" not in _names(plan) and _names(plan)
     plan = reasoner.decompose("I'm off shaving; bring the razor.", EMPTY)
     assert "razor" in _names(plan)  # nothing ruled out: the shaving context stands
+
+
+def test_where_a_bare_request_is_says_not_what_it_is() -> None:
+    # "in the van" is where to look; after a verb the place is part of the purpose.
+    assert _without_bare_place("anything better in the van") == "anything better"
+    assert _without_bare_place("something to stick in the corner") == "something to stick in the corner"
+    assert _without_bare_place("what we hand out at the door") == "what we hand out at the door"
+    assert _without_bare_place("a torch") == "a torch"

@@ -676,3 +676,8 @@ def test_what_the_speaker_rules_out(parser: InstructionParser) -> None:
     # A negated verb and a depleted stock rule nothing out.
     assert parser.parse("I do not have a towel, bring one.").ruled_out == ()
     assert parser.parse("There is no milk left.").ruled_out == ()
+
+
+def test_a_verbless_described_thing_may_open_with_that(parser: InstructionParser) -> None:
+    (item,) = parser.parse("That tiny silver thing on a chain I wind every morning. Where is it?").items
+    assert item.indefinite and item.single and item.description.startswith("tiny silver thing")
