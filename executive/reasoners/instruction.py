@@ -832,8 +832,8 @@ class InstructionParser:
     ) -> list[tuple[ItemRequest, tuple[int, int]]]:
         """A verbless clause that is one described thing ("the stuff I lather on my chin"), as a
         request for it; [] for any other clause."""
-        if len(tokens) < 4 or tokens[0] not in _ARTICLES | {"that", "this"}:
-            return []
+        if len(tokens) < 4 or tokens[0] not in _ARTICLES | {"that", "this"} or _STATES & set(tokens):
+            return []  # "the soup is ready": a state, no request
         found = self._item(tokens, raw, 0, len(tokens), mentions, run_on=False)
         if found is None or not found[0].indefinite or len(found[0].description.split()) < 4:
             return []
