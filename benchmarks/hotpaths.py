@@ -27,7 +27,8 @@ import numpy as np
 import numpy.typing as npt
 
 from benchmarks.common import BenchRecord, median_ms
-from memory.occupancy import OCCUPIED, OccupancyGrid
+from memory.occupancy import FREE, OCCUPIED, OccupancyGrid
+from memory.room_kernels import doorway_mask
 from memory.types import Pose2D
 from sim.sensors import _CORNER_SIGNS, FLOOR_RGB, Camera, Lidar, _finish_frame
 from sim.simulation import Simulation
@@ -43,6 +44,46 @@ BoolArray = npt.NDArray[np.bool_]
 
 
 # ------------------------------------------------------------------------------ numpy peers
+def _run_lengths(mask: BoolArray, axis: int) -> npt.NDArray[np.int64]:
+    """Per True cell, the length of its run of True cells along ``axis`` (0 elsewhere)."""
+    m = mask if axis == 1 else mask.T
+    n = m.shape[1]
+    idx = np.broadcast_to(np.arange(n, dtype=np.int64), m.shape)
+    last_false = np.maximum.accumulate(np.where(~m, idx, -1), axis=1)
+    next_false = np.flip(np.minimum.accumulate(np.flip(np.where(~m, idx, n), axis=1), axis=1), axis=1)
+    runs = np.where(m, next_false - last_false - 1, 0)
+    return runs if axis == 1 else runs.T
+
+
+def _bridged_gaps(free: BoolArray, walls: BoolArray, max_gap: int) -> BoolArray:
+    """Free cells of row runs at most ``max_gap`` long that end on both sides at a wall cell."""
+    n = free.shape[1]
+    idx = np.broadcast_to(np.arange(n, dtype=np.int64), free.shape)
+    blocked = ~free
+    prev = np.maximum.accumulate(np.where(blocked, idx, -1), axis=1)
+    nxt = np.flip(np.minimum.accumulate(np.flip(np.where(blocked, idx, n), axis=1), axis=1), axis=1)
+    inside = free & (prev >= 0) & (nxt < n) & (nxt - prev - 1 <= max_gap)
+    prev_c = np.clip(prev, 0, n - 1)
+    next_c = np.clip(nxt, 0, n - 1)
+    jambs = np.take_along_axis(walls, prev_c, axis=1) & np.take_along_axis(walls, next_c, axis=1)
+    result: BoolArray = inside & jambs
+    return result
+
+
+def doorway_cells_numpy(
+    state: npt.NDArray[np.int8], min_len: float, max_thick: float, max_gap: int
+) -> BoolArray:
+    """Peer of ``memory.room_kernels.doorway_mask`` (cells; see ``memory.rooms.doorway_cells``)."""
+    occupied = state == OCCUPIED
+    free = state == FREE
+    runs_x = _run_lengths(occupied, axis=1)
+    runs_y = _run_lengths(occupied, axis=0)
+    walls_x = occupied & (runs_x >= min_len - 1e-9) & (runs_y <= max_thick + 1e-9)
+    walls_y = occupied & (runs_y >= min_len - 1e-9) & (runs_x <= max_thick + 1e-9)
+    result: BoolArray = _bridged_gaps(free, walls_x, max_gap) | _bridged_gaps(free.T, walls_y.T, max_gap).T
+    return result
+
+
 def project_numpy(pts: FloatArray, cum: FloatArray, xy: FloatArray, s_min: float) -> tuple[float, float]:
     """Peer of ``skills.following._project`` (metres, map frame)."""
     if len(pts) == 1:
@@ -352,6 +393,24 @@ def random_graph(rng: np.random.Generator, nodes: int, extent: float) -> Visibil
     return graph
 
 
+def building_state(rng: np.random.Generator, shape: tuple[int, int]) -> npt.NDArray[np.int8]:
+    """A ``shape`` state of 5 x 7 m rooms (0.1 m cells) with 0.9 m doors, 1 % clutter, unknown border."""
+    state = np.full(shape, -1, dtype=np.int8)
+    h, w = shape
+    state[10 : h - 10, 10 : w - 10] = FREE
+    for r in range(10, h - 9, 50):
+        state[r, 10 : w - 9] = OCCUPIED
+        for c in range(20, w - 10, 70):
+            state[r, c : c + 9] = FREE
+    for c in range(10, w - 9, 70):
+        state[10 : h - 9, c] = OCCUPIED
+        for r in range(20, h - 10, 50):
+            state[r : r + 9, c] = FREE
+    clutter = (rng.random(shape) < 0.01) & (state == FREE)
+    state[clutter] = OCCUPIED
+    return state
+
+
 def random_paths(rng: np.random.Generator, count: int, waypoints: int) -> list[FloatArray]:
     """``count`` random walks of ``waypoints`` points, 0.01-3 m steps (metres)."""
     return [np.cumsum(rng.normal(size=(waypoints, 2)) * rng.uniform(0.01, 3.0), axis=0) for _ in range(count)]
@@ -500,6 +559,20 @@ def run(quick: bool = False) -> list[BenchRecord]:
             f"{m} candidate pairs, 15 boxes",
             lambda: graph._crossing(boxes),
             lambda: crossing_numpy(graph, boxes),
+            repeats,
+            same,
+        )
+    )
+    # Room segmentation's doorway step (every 15 s of view coverage) on a walled 0.1 m map.
+    state = building_state(rng, (500, 700))
+    args = (10.0, 3.0, 12)  # 1 m walls, 0.3 m thick, 1.2 m doors at 0.1 m
+    same = bool(np.array_equal(doorway_mask(state, *args), doorway_cells_numpy(state, *args)))
+    records.append(
+        _record(
+            "doorways",
+            f"{state.shape[0]}x{state.shape[1]} cells, walled rooms",
+            lambda: doorway_mask(state, *args),
+            lambda: doorway_cells_numpy(state, *args),
             repeats,
             same,
         )

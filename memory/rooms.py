@@ -41,6 +41,7 @@ import numpy.typing as npt
 from scipy import ndimage
 
 from memory.occupancy import FREE, OCCUPIED, UNKNOWN, OccupancyGrid
+from memory.room_kernels import doorway_mask
 
 logger = logging.getLogger(__name__)
 
@@ -201,19 +202,10 @@ def doorway_cells(state: npt.NDArray[np.int8], resolution: float, params: RoomPa
     Returns:
         ``(H, W)`` bool, True on free cells that close a doorway.
     """
-    occupied = state == OCCUPIED
-    free = state == FREE
     min_len = params.min_wall_length_m / resolution
     max_thick = params.max_wall_thickness_m / resolution
     max_gap = int(np.floor(params.max_door_width_m / resolution + 1e-9))
-    runs_x = _run_lengths(occupied, axis=1)
-    runs_y = _run_lengths(occupied, axis=0)
-    walls_x = occupied & (runs_x >= min_len - 1e-9) & (runs_y <= max_thick + 1e-9)
-    walls_y = occupied & (runs_y >= min_len - 1e-9) & (runs_x <= max_thick + 1e-9)
-    across_x = _bridged_gaps(free, walls_x, max_gap)
-    across_y = _bridged_gaps(free.T, walls_y.T, max_gap).T
-    result: BoolArray = across_x | across_y
-    return result
+    return doorway_mask(state, min_len, max_thick, max_gap)
 
 
 def label_rooms(
@@ -295,33 +287,6 @@ def _inputs(
     if not (np.isfinite(res) and res > 0.0):
         raise RoomSegmentationError(f"resolution must be > 0 m, got {res}")
     return state.astype(np.int8, copy=False), res, org
-
-
-def _run_lengths(mask: BoolArray, axis: int) -> npt.NDArray[np.int64]:
-    """Per True cell, the length in cells of its run of True cells along ``axis`` (0 elsewhere)."""
-    m = mask if axis == 1 else mask.T
-    n = m.shape[1]
-    idx = np.broadcast_to(np.arange(n, dtype=np.int64), m.shape)
-    last_false = np.maximum.accumulate(np.where(~m, idx, -1), axis=1)
-    next_false = np.flip(np.minimum.accumulate(np.flip(np.where(~m, idx, n), axis=1), axis=1), axis=1)
-    runs = np.where(m, next_false - last_false - 1, 0)
-    return runs if axis == 1 else runs.T
-
-
-def _bridged_gaps(free: BoolArray, walls: BoolArray, max_gap: int) -> BoolArray:
-    """Free cells of row runs that are all free, at most ``max_gap`` long, and end on both sides at
-    a thin wall of the row direction (``walls`` implies occupied)."""
-    n = free.shape[1]
-    idx = np.broadcast_to(np.arange(n, dtype=np.int64), free.shape)
-    blocked = ~free
-    prev = np.maximum.accumulate(np.where(blocked, idx, -1), axis=1)
-    nxt = np.flip(np.minimum.accumulate(np.flip(np.where(blocked, idx, n), axis=1), axis=1), axis=1)
-    inside = free & (prev >= 0) & (nxt < n) & (nxt - prev - 1 <= max_gap)
-    prev_c = np.clip(prev, 0, n - 1)
-    next_c = np.clip(nxt, 0, n - 1)
-    jambs = np.take_along_axis(walls, prev_c, axis=1) & np.take_along_axis(walls, next_c, axis=1)
-    result: BoolArray = inside & jambs
-    return result
 
 
 def _seeds(space: BoolArray, resolution: float, params: RoomParams) -> LabelArray:

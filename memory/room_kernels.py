@@ -1,0 +1,102 @@
+"""Compiled (numba) kernel of room segmentation's doorway step (:func:`memory.rooms.doorway_cells`).
+
+The doorway step measures, per occupied cell, its occupied run along each axis, keeps the thin
+straight walls, and marks each free run that is at most a door wide and ends on both sides at a
+thin wall of its direction. Written with whole-array numpy operations it cost about half of a
+segmentation of the factory yard; here each row and column is walked once. The float comparisons
+are those of the numpy formulation (``run >= min_len - 1e-9`` and so on), so the mask is the same
+cell for cell (``benchmarks/hotpaths.py`` keeps the numpy formulation as its peer; the tests compare).
+"""
+
+from __future__ import annotations
+
+import numba
+import numpy as np
+import numpy.typing as npt
+
+BoolArray = npt.NDArray[np.bool_]
+
+_OCCUPIED = 1
+_FREE = 0
+
+
+def doorway_mask(state: npt.NDArray[np.int8], min_len: float, max_thick: float, max_gap: int) -> BoolArray:
+    """``(H, W)`` True on the free cells that close a doorway.
+
+    Args:
+        state: ``(H, W)`` UNKNOWN (-1) / FREE (0) / OCCUPIED (1).
+        min_len: shortest occupied run along a wall that makes it a wall, cells (may be fractional).
+        max_thick: thickest occupied run across a wall, cells (may be fractional).
+        max_gap: widest free run bridged between two jambs, cells.
+    """
+    grid = np.ascontiguousarray(state, dtype=np.int8)
+    result: BoolArray = _doorway_mask(grid, float(min_len), float(max_thick), int(max_gap))
+    return result
+
+
+@numba.njit(cache=True, nogil=True)  # type: ignore[misc]
+def _doorway_mask(state: npt.NDArray[np.int8], min_len: float, max_thick: float, max_gap: int) -> BoolArray:
+    h, w = state.shape
+    runs_x = np.zeros((h, w), dtype=np.int64)
+    runs_y = np.zeros((h, w), dtype=np.int64)
+    for r in range(h):
+        c = 0
+        while c < w:
+            if state[r, c] != _OCCUPIED:
+                c += 1
+                continue
+            end = c
+            while end < w and state[r, end] == _OCCUPIED:
+                end += 1
+            for k in range(c, end):
+                runs_x[r, k] = end - c
+            c = end
+    for c in range(w):
+        r = 0
+        while r < h:
+            if state[r, c] != _OCCUPIED:
+                r += 1
+                continue
+            end = r
+            while end < h and state[end, c] == _OCCUPIED:
+                end += 1
+            for k in range(r, end):
+                runs_y[k, c] = end - r
+            r = end
+    walls_x = np.zeros((h, w), dtype=np.bool_)
+    walls_y = np.zeros((h, w), dtype=np.bool_)
+    for r in range(h):
+        for c in range(w):
+            if state[r, c] == _OCCUPIED:
+                walls_x[r, c] = runs_x[r, c] >= min_len - 1e-9 and runs_y[r, c] <= max_thick + 1e-9
+                walls_y[r, c] = runs_y[r, c] >= min_len - 1e-9 and runs_x[r, c] <= max_thick + 1e-9
+    doors = np.zeros((h, w), dtype=np.bool_)
+    # Along rows: a free run bounded by thin walls of the row direction on both sides.
+    for r in range(h):
+        c = 0
+        while c < w:
+            if state[r, c] != _FREE:
+                c += 1
+                continue
+            end = c
+            while end < w and state[r, end] == _FREE:
+                end += 1
+            if c > 0 and end < w and end - c <= max_gap and walls_x[r, c - 1] and walls_x[r, end]:
+                for k in range(c, end):
+                    doors[r, k] = True
+            c = end
+    # Along columns, with the walls of the column direction.
+    for c in range(w):
+        r = 0
+        while r < h:
+            if state[r, c] != _FREE:
+                r += 1
+                continue
+            end = r
+            while end < h and state[end, c] == _FREE:
+                end += 1
+            if r > 0 and end < h and end - r <= max_gap and walls_y[r - 1, c] and walls_y[end, c]:
+                for k in range(r, end):
+                    doors[k, c] = True
+            r = end
+    return doors
