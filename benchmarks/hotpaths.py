@@ -29,13 +29,15 @@ import numpy.typing as npt
 from benchmarks.common import BenchRecord, median_ms
 from memory.occupancy import FREE, OCCUPIED, OccupancyGrid
 from memory.room_kernels import doorway_mask
-from memory.types import Pose2D
+from memory.types import LaserScan, Pose2D
 from sim.sensors import _CORNER_SIGNS, FLOOR_RGB, Camera, Lidar, _finish_frame
 from sim.simulation import Simulation
 from sim.world import Footprints
 from skills.following import PathFollower, _arc_lengths, _clean_path, _point_at, _project
 from skills.planning.costmap import CellBox
 from skills.planning.visibility_graph import TANGENT_SLACK, VisibilityGraph
+from skills.scoring import world_to_cells, wrap_angle
+from skills.view_coverage import ViewCoverage
 from trees.conditions.is_path_clear import blocked_points
 
 FloatArray = npt.NDArray[np.float64]
@@ -393,6 +395,51 @@ def random_graph(rng: np.random.Generator, nodes: int, extent: float) -> Visibil
     return graph
 
 
+def mark_wedge_numpy(
+    viewed: BoolArray,
+    steps: FloatArray,
+    resolution: float,
+    origin: tuple[float, float],
+    view_range_m: float,
+    pose: Pose2D,
+    scan: LaserScan,
+    yaw: float,
+    hfov: float,
+) -> bool:
+    """Peer of ``skills.view_coverage.ViewCoverage.mark_wedge`` (marks ``viewed`` in place)."""
+    angles = pose.yaw + np.asarray(scan.angles, dtype=np.float64)
+    keep = np.abs(wrap_angle(angles - yaw)) <= 0.5 * hfov
+    if not keep.any():
+        return False
+    ranges = np.asarray(scan.ranges, dtype=np.float64)[keep]
+    reach = np.where(np.isfinite(ranges) & (ranges > 0.0), ranges, np.inf)
+    along = steps[None, :] <= np.minimum(reach, view_range_m)[:, None]
+    beams, idx = np.nonzero(along)
+    s = steps[idx]
+    kept = angles[keep][beams]
+    xy = np.stack([pose.x + s * np.cos(kept), pose.y + s * np.sin(kept)], axis=-1)
+    rows, cols = world_to_cells(xy, resolution, origin).T
+    h, w = viewed.shape
+    inside = (rows >= 0) & (rows < h) & (cols >= 0) & (cols < w)
+    rows, cols = rows[inside], cols[inside]
+    if viewed[rows, cols].all():
+        return False
+    viewed[rows, cols] = True
+    return True
+
+
+def random_wedges(rng: np.random.Generator, count: int) -> list[tuple[Pose2D, LaserScan, float]]:
+    """``count`` (pose, 720-beam scan, camera yaw) on a 60 m square: random ranges 0.2-25 m or none."""
+    angles = np.linspace(-math.pi, math.pi, 720, endpoint=False)
+    wedges = []
+    for _ in range(count):
+        pose = Pose2D(float(rng.uniform(0, 60)), float(rng.uniform(0, 60)), float(rng.uniform(-4, 4)))
+        ranges = rng.uniform(0.2, 25.0, 720)
+        ranges[rng.random(720) < 0.2] = math.inf
+        wedges.append((pose, LaserScan(angles, ranges, 20.0), float(pose.yaw + rng.uniform(-3.2, 3.2))))
+    return wedges
+
+
 def building_state(rng: np.random.Generator, shape: tuple[int, int]) -> npt.NDArray[np.int8]:
     """A ``shape`` state of 5 x 7 m rooms (0.1 m cells) with 0.9 m doors, 1 % clutter, unknown border."""
     state = np.full(shape, -1, dtype=np.int8)
@@ -563,6 +610,32 @@ def run(quick: bool = False) -> list[BenchRecord]:
             same,
         )
     )
+    # View coverage: one camera's wedge marked per frame (five 90-degree cameras at 1 Hz).
+    wedges = random_wedges(rng, 40 if quick else 300)
+    coverage = ViewCoverage((600, 600), 0.1, (0.0, 0.0))
+    steps, view_range = coverage._steps, coverage.params.view_range_m
+    hfov = math.radians(90.0)
+    peer_viewed = np.zeros((600, 600), dtype=bool)
+    flags = [coverage.mark_wedge(q, scan, yaw, hfov) for q, scan, yaw in wedges]
+    peer_flags = [
+        mark_wedge_numpy(peer_viewed, steps, 0.1, (0.0, 0.0), view_range, q, scan, yaw, hfov)
+        for q, scan, yaw in wedges
+    ]
+    same = flags == peer_flags and bool(np.array_equal(coverage.viewed, peer_viewed))
+    records.append(
+        _record(
+            "wedge",
+            f"{len(wedges)} wedges of 720-beam scans, 0.1 m cells",
+            lambda: [coverage.mark_wedge(q, scan, yaw, hfov) for q, scan, yaw in wedges],
+            lambda: [
+                mark_wedge_numpy(peer_viewed, steps, 0.1, (0.0, 0.0), view_range, q, scan, yaw, hfov)
+                for q, scan, yaw in wedges
+            ],
+            repeats,
+            same,
+        )
+    )
+
     # Room segmentation's doorway step (every 15 s of view coverage) on a walled 0.1 m map.
     state = building_state(rng, (500, 700))
     args = (10.0, 3.0, 12)  # 1 m walls, 0.3 m thick, 1.2 m doors at 0.1 m

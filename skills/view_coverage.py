@@ -37,6 +37,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
+import numba
 import numpy as np
 import numpy.typing as npt
 from scipy import ndimage
@@ -45,7 +46,7 @@ from memory.occupancy import FREE, OccupancyGrid
 from memory.rooms import RoomParams, segment_rooms
 from memory.types import LaserScan, Observation, Pose2D
 from skills.frontiers import FrontierTargets
-from skills.scoring import world_to_cells, wrap_angle
+from skills.scoring import wrap_angle
 
 BoolArray = npt.NDArray[np.bool_]
 FloatArray = npt.NDArray[np.float64]
@@ -185,20 +186,21 @@ class ViewCoverage:
             return False
         ranges = np.asarray(scan.ranges, dtype=np.float64)[keep]
         reach = np.where(np.isfinite(ranges) & (ranges > 0.0), ranges, np.inf)
-        along = self._steps[None, :] <= np.minimum(reach, self.params.view_range_m)[:, None]
-        beams, steps = np.nonzero(along)
-        s = self._steps[steps]
-        kept = angles[keep][beams]
-        xy = np.stack([pose.x + s * np.cos(kept), pose.y + s * np.sin(kept)], axis=-1)
-        rows, cols = world_to_cells(xy, self.resolution, self.origin).T
-        h, w = self._viewed.shape
-        inside = (rows >= 0) & (rows < h) & (cols >= 0) & (cols < w)
-        rows, cols = rows[inside], cols[inside]
-        if self._viewed[rows, cols].all():
-            return False
-        self._viewed[rows, cols] = True
-        self._dirty = True
-        return True
+        kept = angles[keep]
+        new = _mark_beams(
+            self._viewed,
+            self._steps,
+            np.minimum(reach, self.params.view_range_m),
+            np.cos(kept),
+            np.sin(kept),
+            float(pose.x),
+            float(pose.y),
+            self.resolution,
+            self.origin[0],
+            self.origin[1],
+        )
+        self._dirty |= new
+        return bool(new)
 
     def update(self, grid: OccupancyGrid, frontier_mask: BoolArray, now_s: float) -> bool:
         """Re-segment when due, recompute the points of the rooms that changed; True if the points
@@ -280,6 +282,37 @@ class ViewCoverage:
             y = self.origin[1] + (room.rows.start + int(rr[best]) + 0.5) * self.resolution
             points.append((x, y, ratio, len(rr)))
         return points
+
+
+@numba.njit(cache=True, nogil=True)  # type: ignore[misc]
+def _mark_beams(
+    viewed: BoolArray,
+    steps: npt.NDArray[np.float64],
+    limits: npt.NDArray[np.float64],
+    cos: npt.NDArray[np.float64],
+    sin: npt.NDArray[np.float64],
+    x: float,
+    y: float,
+    resolution: float,
+    ox: float,
+    oy: float,
+) -> bool:
+    """Mark, per beam, the cells of the points ``x + s cos, y + s sin`` for the ``steps`` s up to its
+    limit (metres, map frame); True when a cell was viewed for the first time. The arithmetic is
+    that of ``skills.scoring.world_to_cells`` (floor of the offset over the resolution)."""
+    h, w = viewed.shape
+    new = False
+    for beam in range(len(limits)):
+        for k in range(len(steps)):
+            step = steps[k]
+            if step > limits[beam]:
+                break
+            col = math.floor(((x + step * cos[beam]) - ox) / resolution)
+            row = math.floor(((y + step * sin[beam]) - oy) / resolution)
+            if 0 <= row < h and 0 <= col < w and not viewed[row, col]:
+                viewed[row, col] = True
+                new = True
+    return new
 
 
 def with_view_targets(frontiers: FrontierTargets, views: ViewTargets) -> FrontierTargets:

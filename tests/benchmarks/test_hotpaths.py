@@ -26,6 +26,7 @@ def test_quick_run_records_are_identical_to_their_peers() -> None:
         "camera",
         "tangent",
         "crossing",
+        "wedge",
         "doorways",
     ]
     for record in records:

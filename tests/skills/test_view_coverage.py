@@ -185,3 +185,19 @@ def test_with_view_targets_appends_the_points_and_marks_them() -> None:
     np.testing.assert_array_equal(merged.cluster_size, [7, 9, 120])
     np.testing.assert_array_equal(merged.is_view, [False, False, True])
     assert merged.unviewed_ratio is not None and merged.unviewed_ratio[2] == pytest.approx(0.4)
+
+
+def test_the_compiled_wedge_marks_the_cells_of_the_numpy_formulation() -> None:
+    from benchmarks.hotpaths import mark_wedge_numpy, random_wedges
+
+    rng = np.random.default_rng(7)
+    coverage = ViewCoverage((600, 600), 0.1, (0.0, 0.0))
+    peer = np.zeros((600, 600), dtype=bool)
+    for pose, scan, yaw in random_wedges(rng, 60):
+        hfov = float(rng.uniform(0.3, 2.0))
+        ours = coverage.mark_wedge(pose, scan, yaw, hfov)
+        theirs = mark_wedge_numpy(
+            peer, coverage._steps, 0.1, (0.0, 0.0), coverage.params.view_range_m, pose, scan, yaw, hfov
+        )
+        assert ours == theirs
+        np.testing.assert_array_equal(coverage.viewed, peer)
