@@ -1,6 +1,6 @@
 """Target-set accuracy of a reasoner's first plan on the seen and unseen instruction sets.
 
-``python -m executive.reasoner_eval [--json FILE] [--set seen|unseen|blind|blind2|dev2|dev3|dev4|all]`` prints
+``python -m executive.reasoner_eval [--json FILE] [--set seen|unseen|blind|blind2|dev2|...|dev6|all]`` prints
 each set's accuracy, the per-kind breakdown, every failure and the decomposition latency.
 
 Definitions (also in docs/reasoner.md):
