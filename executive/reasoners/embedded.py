@@ -278,6 +278,9 @@ class EmbeddedReasoner:
         self._context_index = np.asarray(self._context_rows)
         self._surface_index = np.asarray(self._surface_rows)
         self._name_index = {name: index for index, name in enumerate(vocabulary.names)}
+        self._by_last_word: dict[str, list[int]] = {}
+        for index, name in enumerate(vocabulary.names):
+            self._by_last_word.setdefault(name.split()[-1], []).append(index)
         # Each use's words and their stems (``_stranded_preposition_bonus``).
         self._use_words = {
             self._name_index[name]: (words, [stem(word) for word in words])
@@ -797,20 +800,21 @@ class EmbeddedReasoner:
             ]
         best_name = float(np.max(self._without_incidental(name_scores, parsed)))
         for rank, match in enumerate(by_similarity):
-            # The runner-up is the best other reading: a context calling for some of the same objects
-            # ("cooking" beside "boiling pasta") is the same reading, not a rival.
-            own = {obj.name for obj in match.context.defaults}
-            runner_up = next(
-                (
-                    other.score
-                    for other in by_similarity[rank + 1 :]
-                    if not own & {obj.name for obj in other.context.defaults}
-                ),
-                -1.0,
-            )
             strong = match.score >= params.context_threshold
             clear = rank == 0 and match.score >= params.weak_context_threshold
-            clear = clear and match.score - runner_up >= params.context_margin
+            if clear:
+                # The runner-up is the best other reading: a context calling for some of the same
+                # objects ("cooking" beside "boiling pasta") is the same reading, not a rival.
+                own = {obj.name for obj in match.context.defaults}
+                runner_up = next(
+                    (
+                        other.score
+                        for other in by_similarity[rank + 1 :]
+                        if not own & {obj.name for obj in other.context.defaults}
+                    ),
+                    -1.0,
+                )
+                clear = match.score - runner_up >= params.context_margin
             if not (strong or clear):
                 continue
             # A context whose objects are far less related to the instruction than some other
@@ -1135,13 +1139,15 @@ class EmbeddedReasoner:
         retrieved object serves a purpose: "the *boy's* bike chain keeps slipping" wants no boy)."""
         scores = name_scores.copy()
         scores[self._people] = -1.0
-        heads = {name.split()[-1] for name in parsed.incidental}
-        mentioned = [f" {name} " for name in parsed.incidental]
-        for index, name in enumerate(self.knowledge.vocabulary.names):
+        for mentioned in parsed.incidental:
+            words = mentioned.split()
             # A name spelled inside a mentioned object's name is that mention ("bus" in "bus stop").
-            inside = any(f" {name} " in other for other in mentioned)
-            if inside or name.split()[-1] in heads:
-                scores[index] = -1.0
+            for first in range(len(words)):
+                for stop in range(first + 1, len(words) + 1):
+                    index = self._name_index.get(" ".join(words[first:stop]))
+                    if index is not None:
+                        scores[index] = -1.0
+            scores[self._by_last_word.get(words[-1], [])] = -1.0  # and kinds of it
         return scores
 
     def _ground_unknown_concept(

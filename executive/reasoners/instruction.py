@@ -124,6 +124,7 @@ _TRIGGERS: tuple[tuple[tuple[str, ...], int], ...] = tuple(
         ("set up", 2),
     )
 )
+_TRIGGERS_LONGEST_FIRST = tuple(sorted(_TRIGGERS, key=lambda entry: -len(entry[0])))
 # Quantifiers that float after a subject: "the kids *each* need", "we *all* want".
 _FLOATING_QUANTIFIERS = frozenset({"each", "all", "both"})
 # "Where did I put my keys?": "where", an auxiliary, a subject and one of these verbs open a request.
@@ -609,7 +610,7 @@ class InstructionParser:
     def _trigger_at(self, tokens: list[str], index: int) -> int:
         """Length of the request trigger starting at ``index`` (0 when there is none)."""
         previous = tokens[index - 1] if index > 0 else ""
-        for phrase, strictness in sorted(_TRIGGERS, key=lambda entry: -len(entry[0])):
+        for phrase, strictness in _TRIGGERS_LONGEST_FIRST:
             if tuple(tokens[index : index + len(phrase)]) != phrase:
                 continue
             if strictness == 1 and (
