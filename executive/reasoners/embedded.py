@@ -907,7 +907,7 @@ class EmbeddedReasoner:
                 f"{item.head!r} + {context.name} -> {obj.name}",
             )
             return
-        if description_vector is not None and (item.appositive or _has_relative_clause(item)):
+        if description_vector is not None and (_says_use(item.appositive) or _has_relative_clause(item)):
             # "the round wooden board, the one we slice the cheese on": the description chooses
             # among the names the head word ends (cutting board, ironing board, ...).
             name = self._family_choice(name, description_vector, parsed)
@@ -1345,6 +1345,23 @@ def _difficulty(parsed: ParsedInstruction) -> str:
             if word in _CANNOT and index + 1 < len(words):
                 return " ".join(["cannot", *words[index + 1 :]])
     return ""
+
+
+def _says_use(words: str) -> bool:
+    """True when an apposition says what the thing is for or what is done with it ("the one *I
+    carry* to meetings", "the one *for* cheese"), not only how it looks ("the one with the chipped
+    handle")."""
+    tokens = words.split()
+    after = tokens[tokens.index("one") + 1 :] if "one" in tokens else tokens
+    return bool(after) and after[0] in _USE_WORDS
+
+
+# What opens a clause about use after "the ... one": a subject ("I carry", "my pencils live in"),
+# a purpose ("to", "for") or a relative pronoun.
+_USE_WORDS = frozenset(
+    {"i", "we", "you", "he", "she", "they", "to", "for", "that", "which", "my", "our", "his", "her", "their",
+     "your", "the"}
+)  # fmt: skip
 
 
 def _compound_of(name: str, word: str) -> bool:

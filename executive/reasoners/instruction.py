@@ -842,6 +842,8 @@ class InstructionParser:
 
     def _is_name(self, word: str, index: int) -> bool:
         """A capitalised word inside a clause that is no object name: a person ("Rob")."""
+        if word == "I" or word.startswith("I'"):
+            return False  # the speaker, capitalised as always
         return index > 0 and word[:1].isupper() and self.vocabulary.lookup(word) is None
 
     def _guard_for_body_part(
@@ -921,6 +923,8 @@ class InstructionParser:
             return None
         if tokens[index] in _MODAL_NAMES and index + 1 < end and tokens[index + 1] in _MODAL_FOLLOWERS:
             return None  # "..., can you help?": a clause, not a noun phrase
+        if tokens[index].split("'")[0] in _SUBJECT_PRONOUNS:
+            return None  # "find my keys, I think they're upstairs": a clause with its own subject
         in_name = any(m.start == index and m.end > index + 1 for m in mentions)
         needs = start > 0 and tokens[start - 1] in {"need", "needs"}
         if needs and _is_gerund(tokens[index], mentions, index):

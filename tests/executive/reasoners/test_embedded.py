@@ -873,3 +873,9 @@ def test_where_a_bare_request_is_says_not_what_it_is() -> None:
     assert _without_bare_place("something to stick in the corner") == "something to stick in the corner"
     assert _without_bare_place("what we hand out at the door") == "what we hand out at the door"
     assert _without_bare_place("a torch") == "a torch"
+
+
+def test_an_apposition_about_looks_keeps_the_plain_name(reasoner: EmbeddedReasoner) -> None:
+    # How it looks says which mug, not what kind: no beer mug for "the one with the chipped handle".
+    plan = reasoner.decompose("Bring me the big blue mug, the one with the chipped handle.", EMPTY)
+    assert [(t.name, t.attributes) for t in plan.targets] == [("mug", ["big", "blue"])]

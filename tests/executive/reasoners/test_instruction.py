@@ -672,7 +672,10 @@ def test_get_out_fetches_unless_it_is_get_out_of(parser: InstructionParser) -> N
 
 def test_what_the_speaker_rules_out(parser: InstructionParser) -> None:
     assert parser.parse("Bring my satchel, not the big backpack.").ruled_out == ("backpack",)
-    assert parser.parse("Soup tonight: just spoons; no knives or forks needed.").ruled_out == ("knife", "fork")
+    assert parser.parse("Soup tonight: just spoons; no knives or forks needed.").ruled_out == (
+        "knife",
+        "fork",
+    )
     # A negated verb and a depleted stock rule nothing out.
     assert parser.parse("I do not have a towel, bring one.").ruled_out == ()
     assert parser.parse("There is no milk left.").ruled_out == ()
@@ -681,3 +684,11 @@ def test_what_the_speaker_rules_out(parser: InstructionParser) -> None:
 def test_a_verbless_described_thing_may_open_with_that(parser: InstructionParser) -> None:
     (item,) = parser.parse("That tiny silver thing on a chain I wind every morning. Where is it?").items
     assert item.indefinite and item.single and item.description.startswith("tiny silver thing")
+
+
+def test_a_listed_clause_with_its_own_subject_is_no_item(parser: InstructionParser) -> None:
+    assert _items(parser.parse("Find my keys, I think they're in the hallway.")) == [("keys", (), 1)]
+    assert _items(parser.parse("Bring my wallet and my phone, we're late.")) == [
+        ("wallet", (), 1),
+        ("phone", (), 1),
+    ]
