@@ -1421,6 +1421,9 @@ def ruled_out(tokens: Sequence[str], mentions: Sequence[Mention]) -> tuple[str, 
                 break
             described -= 1
         opener = described if described >= 0 and tokens[described] in {"not", "no"} else position
+        if position >= 1 and tokens[position] in _WANT_VERBS and tokens[position - 1] in _NEGATIONS:
+            names.append(mention.canonical)  # "I *don't need* the hammer"
+            continue
         if opener < 0 or (opener > 0 and tokens[opener - 1] not in _BEFORE_NOT):
             continue  # "I do *not* have a towel" negates a verb, it rules nothing out
         needed = tokens[opener] == "no" and _needed_after(tokens, mention.end, mentions)
@@ -1446,6 +1449,8 @@ def _needed_after(tokens: Sequence[str], end: int, mentions: Sequence[Mention]) 
 
 
 _NEEDED = frozenset({"needed", "necessary", "required", "wanted"})
+_WANT_VERBS = frozenset({"need", "needs", "want", "wants"})
+_NEGATIONS = frozenset({"don't", "doesn't", "not", "won't", "never", "dont"})
 # What may come before a "not" that opens a phrase ("..., *not* the mugs", "but not the knife").
 _BEFORE_NOT = frozenset({",", "and", "but", "or", "just", "only", "so", ";"})
 
@@ -1457,6 +1462,9 @@ def _what_question(tokens: list[str]) -> list[tuple[ItemRequest, tuple[int, int]
         return []
     if tokens[0] == "what" and tokens[1] not in _QUESTION_AUXILIARIES:
         return []
+    subject = tokens[1] if tokens[0] == "what's" else tokens[2]
+    if subject in DETERMINERS and subject not in _RECIPIENTS:
+        return []  # "what's the weather like?", "what is your name?": a question about a thing
     rest = tokens[1:]
     if tokens[0] == "what's":
         words = ["something", *rest]  # "something missing on top"

@@ -628,7 +628,8 @@ def test_a_what_question_asks_for_one_object(parser: InstructionParser) -> None:
     assert item.description == "something missing from the toolbox"
     (item,) = parser.parse("What should go next to the plates?").items
     assert item.description == "something that should go next to the plates"
-    # "what" before a noun, or outside a question, asks for nothing.
+    # A question about a thing, "what" before a noun, or "what" outside a question asks for nothing.
+    assert parser.parse("What's the weather like today?").items == ()
     assert parser.parse("What time is it?").items == ()
     assert parser.parse("What a lovely day.").items == ()
 
@@ -676,6 +677,7 @@ def test_what_the_speaker_rules_out(parser: InstructionParser) -> None:
         "knife",
         "fork",
     )
+    assert parser.parse("I don't need the hammer, just the screwdriver.").ruled_out == ("hammer",)
     # A negated verb and a depleted stock rule nothing out.
     assert parser.parse("I do not have a towel, bring one.").ruled_out == ()
     assert parser.parse("There is no milk left.").ruled_out == ()
