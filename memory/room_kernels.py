@@ -39,6 +39,25 @@ def _doorway_mask(state: npt.NDArray[np.int8], min_len: float, max_thick: float,
     h, w = state.shape
     runs_x = np.zeros((h, w), dtype=np.int64)
     runs_y = np.zeros((h, w), dtype=np.int64)
+    _occupied_runs(state, runs_x)
+    _occupied_runs(state.T, runs_y.T)  # the columns, as rows of the transposed views
+    walls_x = np.zeros((h, w), dtype=np.bool_)
+    walls_y = np.zeros((h, w), dtype=np.bool_)
+    for r in range(h):
+        for c in range(w):
+            if state[r, c] == _OCCUPIED:
+                walls_x[r, c] = runs_x[r, c] >= min_len - 1e-9 and runs_y[r, c] <= max_thick + 1e-9
+                walls_y[r, c] = runs_y[r, c] >= min_len - 1e-9 and runs_x[r, c] <= max_thick + 1e-9
+    doors = np.zeros((h, w), dtype=np.bool_)
+    _bridge_gaps(state, walls_x, max_gap, doors)
+    _bridge_gaps(state.T, walls_y.T, max_gap, doors.T)
+    return doors
+
+
+@numba.njit(cache=True, nogil=True)  # type: ignore[misc]
+def _occupied_runs(state: npt.NDArray[np.int8], runs: npt.NDArray[np.int64]) -> None:
+    """Write into ``runs``, per occupied cell, the length of its occupied run along its row."""
+    h, w = state.shape
     for r in range(h):
         c = 0
         while c < w:
@@ -49,29 +68,15 @@ def _doorway_mask(state: npt.NDArray[np.int8], min_len: float, max_thick: float,
             while end < w and state[r, end] == _OCCUPIED:
                 end += 1
             for k in range(c, end):
-                runs_x[r, k] = end - c
+                runs[r, k] = end - c
             c = end
-    for c in range(w):
-        r = 0
-        while r < h:
-            if state[r, c] != _OCCUPIED:
-                r += 1
-                continue
-            end = r
-            while end < h and state[end, c] == _OCCUPIED:
-                end += 1
-            for k in range(r, end):
-                runs_y[k, c] = end - r
-            r = end
-    walls_x = np.zeros((h, w), dtype=np.bool_)
-    walls_y = np.zeros((h, w), dtype=np.bool_)
-    for r in range(h):
-        for c in range(w):
-            if state[r, c] == _OCCUPIED:
-                walls_x[r, c] = runs_x[r, c] >= min_len - 1e-9 and runs_y[r, c] <= max_thick + 1e-9
-                walls_y[r, c] = runs_y[r, c] >= min_len - 1e-9 and runs_x[r, c] <= max_thick + 1e-9
-    doors = np.zeros((h, w), dtype=np.bool_)
-    # Along rows: a free run bounded by thin walls of the row direction on both sides.
+
+
+@numba.njit(cache=True, nogil=True)  # type: ignore[misc]
+def _bridge_gaps(state: npt.NDArray[np.int8], walls: BoolArray, max_gap: int, doors: BoolArray) -> None:
+    """Mark in ``doors`` each free run along a row that is at most ``max_gap`` long and has a cell of
+    ``walls`` at both ends (the two jambs)."""
+    h, w = state.shape
     for r in range(h):
         c = 0
         while c < w:
@@ -81,22 +86,7 @@ def _doorway_mask(state: npt.NDArray[np.int8], min_len: float, max_thick: float,
             end = c
             while end < w and state[r, end] == _FREE:
                 end += 1
-            if c > 0 and end < w and end - c <= max_gap and walls_x[r, c - 1] and walls_x[r, end]:
+            if c > 0 and end < w and end - c <= max_gap and walls[r, c - 1] and walls[r, end]:
                 for k in range(c, end):
                     doors[r, k] = True
             c = end
-    # Along columns, with the walls of the column direction.
-    for c in range(w):
-        r = 0
-        while r < h:
-            if state[r, c] != _FREE:
-                r += 1
-                continue
-            end = r
-            while end < h and state[end, c] == _FREE:
-                end += 1
-            if r > 0 and end < h and end - r <= max_gap and walls_y[r - 1, c] and walls_y[end, c]:
-                for k in range(r, end):
-                    doors[k, c] = True
-            r = end
-    return doors
