@@ -1407,8 +1407,9 @@ def _subordinate_start(tokens: list[str], start: int, stop: int) -> int:
 
 
 def ruled_out(tokens: Sequence[str], mentions: Sequence[Mention]) -> tuple[str, ...]:
-    """The names the words rule out: a noun phrase right after "not" ("*not the razor*, I have it",
-    "not the chunky mugs"), or a list after "no" that ends on "needed" ("*no knives or forks* needed")."""
+    """The names the words rule out: a noun phrase right after a "not" that opens a phrase ("*not the
+    razor*, I have it", "not the chunky mugs"), the object of a negated "need" or "want" ("I *don't
+    need* the hammer"), or a list after "no" that ends on "needed" ("*no knives or forks* needed")."""
     names: list[str] = []
     for mention in mentions:
         position = mention.start - 1
