@@ -888,6 +888,10 @@ class EmbeddedReasoner:
             name = item.head  # "my hot drink": the one object that the KB says it means, see below
         if name is None and description_vector is not None:
             name = self._described_object(description_vector, parsed)
+        if name is None and head_vector is not None and description_vector is not None:
+            # "cycling to work ... find us both our lids so we don't crack our heads": a word the
+            # vocabulary does not know, in a situation a cue names, is that situation's object.
+            name = self._cued_context_object(description_vector, active, parsed)
         name = name or item.head
         refined = self._refine(name, active + evoked + similar)
         if refined is None and description_vector is not None and _has_relative_clause(item):
@@ -1049,6 +1053,26 @@ class EmbeddedReasoner:
         scores = self._without_incidental(self._use_scores(query), parsed)
         best = int(np.argmax(scores))
         if float(scores[best]) < self.params.description_threshold:
+            return None
+        return self.knowledge.vocabulary.names[best]
+
+    def _cued_context_object(
+        self, query: Vectors, active: list[ContextMatch], parsed: ParsedInstruction
+    ) -> str | None:
+        """Among the objects of the active contexts that a cue word names, the one whose use fits
+        ``query`` (an unknown noun's description) best, if it fits at least ``poor_fit_threshold``."""
+        options = [
+            self._name_index[obj.name]
+            for match in active
+            if match.cue
+            for obj in match.context.objects
+            if obj.name in self._name_index
+        ]
+        if not options:
+            return None
+        scores = self._without_incidental(self._use_scores(query), parsed)
+        best = max(options, key=lambda index: float(scores[index]))
+        if float(scores[best]) < self.params.poor_fit_threshold:
             return None
         return self.knowledge.vocabulary.names[best]
 

@@ -853,6 +853,15 @@ def test_a_described_generic_noun_becomes_the_name_of_its_kind(reasoner: Embedde
     assert _names(reasoner.decompose("Bring the case.", EMPTY)) == {"case"}
 
 
+def test_an_unknown_word_in_a_cued_situation_is_that_situations_object(reasoner: EmbeddedReasoner) -> None:
+    # "lid" is no vocabulary name; "cycling" cues the bike ride, whose helmet fits "my skull".
+    plan = reasoner.decompose("Off cycling this morning, so grab my lid so I don't crack my skull.", EMPTY)
+    assert _names(plan) == {"bike helmet"}
+    # An unknown word that no object of the situation fits stays the target itself.
+    plan = reasoner.decompose("I'm cycling into town; bring the garden kneeler I knelt on yesterday.", EMPTY)
+    assert _names(plan) == {"garden kneeler"}
+
+
 def test_several_requests_of_one_clause_each_get_their_own_object(reasoner: EmbeddedReasoner) -> None:
     plan = reasoner.decompose("I need something to wrap the present in and something to tie it with.", EMPTY)
     assert _names(plan) == {"wrapping paper", "ribbon"}
