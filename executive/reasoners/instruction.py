@@ -449,7 +449,9 @@ class InstructionParser:
             if not found and number in questions:
                 found = _what_question(tokens)  # "What can I roll it on?" asks for something
             if not found:
-                found = self._described_phrase(tokens, raw, mentions)
+                found = self._described_phrase(tokens, raw, mentions) or self._topic_asked_after(
+                    tokens, raw, mentions
+                )
             if not found and "please" in tokens[-1:] and tokens[0] in _ARTICLES:
                 # "My costume from the drawer and the goggles, please.": a verbless polite request.
                 found = self._list_items(tokens[:-1], raw[:-1], mentions)
@@ -837,6 +839,27 @@ class InstructionParser:
             return []  # "the soup is ready": a state, no request
         found = self._item(tokens, raw, 0, len(tokens), mentions, run_on=False)
         if found is None or not found[0].indefinite or len(found[0].description.split()) < 4:
+            return []
+        return [(replace(found[0], single=True), found[1])]
+
+    def _topic_asked_after(
+        self, tokens: list[str], raw: list[str], mentions: list[Mention]
+    ) -> list[tuple[ItemRequest, tuple[int, int]]]:
+        """A described thing put first and then asked after ("that blue mug I drink tea from,
+        where did it go?"), as a request for it; [] for any other clause."""
+        if "," not in tokens:
+            return []
+        comma = tokens.index(",")
+        rest = tokens[comma + 1 :]
+        if (
+            comma < 2
+            or tokens[0] not in _ARTICLES | {"that", "this"}
+            or rest[:1] != ["where"]
+            or not _ASKED_AFTER & set(rest)
+        ):
+            return []
+        found = self._item(tokens, raw, 0, comma, mentions, run_on=False)
+        if found is None:
             return []
         return [(replace(found[0], single=True), found[1])]
 
@@ -1260,6 +1283,8 @@ _OWN_RELATIVE = frozenset({"that", "which", "we", "i", "you", "they"})
 
 
 _ARTICLES = frozenset({"a", "an", "the", "some", "any", "my", "his", "her", "their", "our", "your", "its"})
+# The pronouns of a question that asks after the thing named before it ("..., where did *it* go?").
+_ASKED_AFTER = frozenset({"it", "they", "them"})
 
 
 # Words that open a relative clause a list of nouns can share ("a jacket and boots *that* keep me dry").

@@ -641,6 +641,15 @@ def test_needs_with_a_gerund_is_something_to_do(parser: InstructionParser) -> No
     assert item.indefinite  # "something" ends in -ing but is no gerund
 
 
+def test_a_thing_put_first_and_asked_after_is_a_request(parser: InstructionParser) -> None:
+    (item,) = parser.parse("That blue mug I drink tea from, where did it go?").items
+    assert (item.name, item.attributes, item.single) == ("mug", ("blue",), True)
+    (item,) = parser.parse("My red scarf, where did I leave it?").items
+    assert (item.name, item.attributes) == ("scarf", ("red",))
+    # Without the question back at it, the phrase is no request.
+    assert parser.parse("That blue mug I drink tea from, it is chipped.").items == ()
+
+
 def test_a_verbless_described_thing_is_asked_for(parser: InstructionParser) -> None:
     parsed = parser.parse("The kitchen drawer, the middle one: the stuff we wrap the sandwiches in.")
     (item,) = parsed.items
