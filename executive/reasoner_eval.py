@@ -30,7 +30,7 @@ import sys
 import time
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, Protocol
 
 import numpy as np
 import yaml
@@ -257,14 +257,44 @@ def score_case(case: EvalCase, plan: Plan, vocabulary: Vocabulary, latency_ms: f
     )
 
 
-def evaluate(reasoner: Reasoner, cases: list[EvalCase], name: str, vocabulary: Vocabulary) -> SetReport:
-    """Decompose every case on an empty memory and score it; reasoner failures count as wrong."""
+class TextCache(Protocol):
+    """An embedder's per-text cache that can be copied and put back (see ``evaluate``'s ``repeat``)."""
+
+    def text_cache_state(self) -> Any: ...
+
+    def restore_text_cache(self, state: Any) -> None: ...
+
+
+def evaluate(
+    reasoner: Reasoner,
+    cases: list[EvalCase],
+    name: str,
+    vocabulary: Vocabulary,
+    repeat: int = 1,
+    cache: TextCache | None = None,
+) -> SetReport:
+    """Decompose every case on an empty memory and score it; reasoner failures count as wrong.
+
+    With ``repeat`` > 1 and the reasoner's embedding ``cache``, each case is decomposed ``repeat``
+    times from the same cache state and its latency is the fastest run: the same work each time,
+    with the other load on the machine filtered out. The first run's plan is scored.
+    """
+    if repeat < 1:
+        raise ValueError(f"repeat must be >= 1, got {repeat}")
     report = SetReport(name)
     memory = MemorySummary()
     for case in cases:
+        state = cache.text_cache_state() if cache is not None and repeat > 1 else None
         start = time.perf_counter()
         try:
             plan = reasoner.decompose(case.instruction, memory)
+            latency = (time.perf_counter() - start) * 1000.0
+            if cache is not None and state is not None:
+                for _ in range(repeat - 1):
+                    cache.restore_text_cache(state)
+                    again = time.perf_counter()
+                    reasoner.decompose(case.instruction, memory)
+                    latency = min(latency, (time.perf_counter() - again) * 1000.0)
         except Exception as error:  # a failing backend is scored, not fatal
             latency = (time.perf_counter() - start) * 1000.0
             # A held-out set's instructions are never printed, not even in a warning.
@@ -277,7 +307,6 @@ def evaluate(reasoner: Reasoner, cases: list[EvalCase], name: str, vocabulary: V
                            [f"reasoner error: {error}"], case.room_hint, None, latency)
             )  # fmt: skip
             continue
-        latency = (time.perf_counter() - start) * 1000.0
         report.results.append(score_case(case, plan, vocabulary, latency))
     return report
 
@@ -310,15 +339,24 @@ def format_report(report: SetReport, show_failures: bool = True) -> str:
     return "\n".join(lines)
 
 
-def run(set_names: list[str], reasoner: Reasoner | None = None) -> dict[str, SetReport]:
-    """Evaluate the embedded reasoner (or ``reasoner``) on the named sets, after one warm-up call."""
+def run(set_names: list[str], reasoner: Reasoner | None = None, repeat: int = 1) -> dict[str, SetReport]:
+    """Evaluate the embedded reasoner (or ``reasoner``) on the named sets, after one warm-up call.
+
+    ``repeat`` times each decomposition that often from the same embedding cache (the fastest run
+    counts) when the reasoner's embedder can copy its cache; otherwise once.
+    """
     if reasoner is None:
         from executive.reasoners.embedded import EmbeddedReasoner
 
         reasoner = EmbeddedReasoner()
     reasoner.decompose("Find an umbrella.", MemorySummary())  # warm-up: first torch call is slow
     vocabulary = default_knowledge().vocabulary
-    return {name: evaluate(reasoner, load_cases(SETS[name]), name, vocabulary) for name in set_names}
+    embedder = getattr(reasoner, "embedder", None)
+    cache = embedder if callable(getattr(embedder, "restore_text_cache", None)) else None
+    return {
+        name: evaluate(reasoner, load_cases(SETS[name]), name, vocabulary, repeat, cache)
+        for name in set_names
+    }
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -335,10 +373,19 @@ def main(argv: list[str] | None = None) -> int:
         action="store_true",
         help=f"also print the failures of the held-out set(s) {sorted(HELD_OUT)} (spoils them for tuning)",
     )
+    parser.add_argument(
+        "--repeat",
+        type=int,
+        default=1,
+        help="time each decomposition this many times from the same embedding cache and report the "
+        "fastest (filters out other load on the machine; answers are those of the first run)",
+    )
     args = parser.parse_args(argv)
+    if args.repeat < 1:
+        parser.error("--repeat must be >= 1")
     logging.basicConfig(level=logging.WARNING)
     names = list(SETS) if args.set == "all" else [args.set]
-    reports = run(names)
+    reports = run(names, repeat=args.repeat)
     text = [
         format_report(report, show_failures=args.show_held_out_failures or name not in HELD_OUT)
         for name, report in reports.items()

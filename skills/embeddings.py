@@ -253,6 +253,16 @@ class _CachingEmbedder:
         """``(len(a), len(b))`` cosine similarities between two lists of texts."""
         return np.asarray(np.clip(self.embed(a) @ self.embed(b).T, -1.0, 1.0), dtype=np.float32)
 
+    def text_cache_state(self) -> OrderedDict[str, Vectors]:
+        """A copy of the per-text cache, for :meth:`restore_text_cache` (timing the same work twice)."""
+        with self._lock:
+            return OrderedDict(self._cache)
+
+    def restore_text_cache(self, state: OrderedDict[str, Vectors]) -> None:
+        """Put the per-text cache back as :meth:`text_cache_state` copied it (hit counts stay)."""
+        with self._lock:
+            self._cache = OrderedDict(state)
+
     def cache_stats(self) -> CacheStats:
         """Hits, misses and size of the per-text cache so far."""
         with self._lock:

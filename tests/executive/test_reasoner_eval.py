@@ -171,3 +171,62 @@ def test_a_failing_reasoner_is_scored_and_a_held_out_instruction_never_logged(
     assert report.accuracy == 0.0 and not report.results[0].correct
     assert ("secret thing" in caplog.text) is shown
     assert "decompose failed" in caplog.text
+
+
+class _ScriptedClock:
+    """``time.perf_counter`` stand-in that a fake reasoner advances by scripted durations."""
+
+    def __init__(self) -> None:
+        self.now = 0.0
+
+    def __call__(self) -> float:
+        return self.now
+
+
+class _CachedReasoner:
+    """Decomposes into an umbrella; each call takes the next scripted duration and fills its cache."""
+
+    def __init__(self, clock: _ScriptedClock, durations_s: list[float]) -> None:
+        self.clock = clock
+        self.durations_s = durations_s
+        self.cache: dict[str, str] = {}
+        self.restored: list[dict[str, str]] = []
+        self.cache_seen: list[dict[str, str]] = []
+
+    def decompose(self, instruction: str, memory: object, *, feedback: str | None = None) -> Plan:
+        self.cache_seen.append(dict(self.cache))
+        self.clock.now += self.durations_s.pop(0)
+        self.cache[instruction] = "vector"
+        return _plan(Target(name="umbrella", need="rain", prompts=["umbrella"]))
+
+    def text_cache_state(self) -> dict[str, str]:
+        return dict(self.cache)
+
+    def restore_text_cache(self, state: dict[str, str]) -> None:
+        self.restored.append(state)
+        self.cache = dict(state)
+
+
+def test_repeated_timing_starts_each_run_from_the_same_cache_and_keeps_the_fastest(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    clock = _ScriptedClock()
+    monkeypatch.setattr(reasoner_eval.time, "perf_counter", clock)
+    reasoner = _CachedReasoner(clock, [0.030, 0.010, 0.020])
+    case = EvalCase("find an umbrella", "implicit", (ExpectedTarget("umbrella"),))
+    report = evaluate(reasoner, [case], "dev2", default_knowledge().vocabulary, 3, reasoner)  # type: ignore[arg-type]
+    assert report.results[0].correct
+    assert report.results[0].latency_ms == pytest.approx(10.0)
+    # Every run saw the cache as it was before the first: the same work three times.
+    assert reasoner.cache_seen == [{}, {}, {}] and reasoner.restored == [{}, {}]
+    with pytest.raises(ValueError, match="repeat"):
+        evaluate(reasoner, [case], "dev2", default_knowledge().vocabulary, 0, reasoner)  # type: ignore[arg-type]
+
+
+def test_an_embedder_cache_copy_puts_the_texts_back() -> None:
+    embedder = shared_embedder()
+    state = embedder.text_cache_state()
+    embedder.embed(["a text embedded after the copy was taken"])
+    assert "a text embedded after the copy was taken" in embedder.text_cache_state()
+    embedder.restore_text_cache(state)
+    assert "a text embedded after the copy was taken" not in embedder.text_cache_state()
