@@ -120,10 +120,10 @@ def _cell_interval(
     r: int, c: int, ox: float, oy: float, inv_x: float, inv_y: float, gx: float, gy: float, res: float
 ) -> tuple[float, float, float]:
     """``(t_in, x_exit, y_exit)`` of cell ``(r, c)``: its slab interval is ``(t_in, min(x_exit, y_exit))``."""
-    tx_a = ((gx + float(c) * res) - ox) * inv_x
-    tx_b = ((gx + float(c + 1) * res) - ox) * inv_x
-    ty_a = ((gy + float(r) * res) - oy) * inv_y
-    ty_b = ((gy + float(r + 1) * res) - oy) * inv_y
+    tx_a = _boundary(gx, c, res, ox, inv_x)
+    tx_b = _boundary(gx, c + 1, res, ox, inv_x)
+    ty_a = _boundary(gy, r, res, oy, inv_y)
+    ty_b = _boundary(gy, r + 1, res, oy, inv_y)
     return max(min(tx_a, tx_b), min(ty_a, ty_b)), max(tx_a, tx_b), max(ty_a, ty_b)
 
 
@@ -170,8 +170,8 @@ def _walk(
                     c = c_origin + dc
         if first_t == math.inf:
             continue
-        # Slab parameters of the current cell's four sides, each the same float expression as
-        # _cell_interval's; a step reuses the shared side's value and computes only the new one.
+        # Slab parameters of the current cell's four sides (_boundary, as in _cell_interval); a
+        # step reuses the shared side's value and computes only the new one.
         tx_lo = _boundary(gx, c, res, ox, inv_x)
         tx_hi = _boundary(gx, c + 1, res, ox, inv_x)
         ty_lo = _boundary(gy, r, res, oy, inv_y)
