@@ -147,7 +147,34 @@ def render_summary_md(results: Mapping[str, Any]) -> str:
     exceptions = exception_causes(records)
     if exceptions:
         lines += ["", "Exceptions: " + ", ".join(f"`{cause}` × {n}" for cause, n in exceptions.items())]
+    lines += ["", "## Cost (worker minutes per suite; wall ms per simulated second)", ""]
+    lines += _cost_table(records, methods, suites)
     return "\n".join(lines) + "\n"
+
+
+def worker_cost(records: Iterable[Record]) -> tuple[float, float]:
+    """``(worker seconds, simulated seconds)`` summed over ``records`` (``wall_s``, ``time_s``)."""
+    wall = simulated = 0.0
+    for record in records:
+        wall += _number(record.get("wall_s"), 0.0)
+        simulated += _number(record.get("time_s"), 0.0)
+    return wall, simulated
+
+
+def _cost_table(records: Sequence[Record], methods: Sequence[str], suites: Sequence[str]) -> list[str]:
+    """Worker minutes per method and suite, their total, and wall ms per simulated second."""
+    header = "| Method | " + " | ".join(suites) + " | all | ms per sim s |"
+    rule = "|---|" + "---:|" * (len(suites) + 2)
+    rows = []
+    for method in [*methods, "all"]:
+        mine = [r for r in records if method == "all" or r.get("method") == method]
+        cells = [
+            f"{worker_cost(r for r in mine if r.get('suite') == suite)[0] / 60.0:.1f}" for suite in suites
+        ]
+        wall, simulated = worker_cost(mine)
+        pace = f"{1000.0 * wall / simulated:.1f}" if simulated > 0 else "–"
+        rows.append(f"| {method} | " + " | ".join(cells) + f" | {wall / 60.0:.1f} | {pace} |")
+    return [header, rule, *rows]
 
 
 def write_summary_md(results: Mapping[str, Any], path: Path) -> None:

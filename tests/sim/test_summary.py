@@ -107,6 +107,21 @@ def test_summary_md_has_the_papers_table_shape() -> None:
     assert "episodes: 6 of 6" in text
 
 
+def test_summary_md_sums_the_worker_time_per_suite_and_method() -> None:
+    timed = [
+        {**rec("tiamat-indoor", "apartment_1", "vlnav", True, 0.5, 0.25), "wall_s": 30.0, "time_s": 600.0},
+        {**rec("real-world", "hallway", "vlnav", True, 0.8, 0.4), "wall_s": 90.0, "time_s": 1800.0},
+        {**rec("real-world", "hallway", "frontier", False, 0.0, 1.0), "wall_s": 120.0, "time_s": 2400.0},
+    ]
+    text = render_summary_md({**results(), "episodes": timed})
+    lines = text.splitlines()
+    assert "| Method | tiamat-indoor | real-world | all | ms per sim s |" in lines
+    # 30 s + 90 s of worker time over 2400 simulated seconds: 0.5 + 1.5 = 2.0 min, 50 ms per s.
+    assert "| vlnav | 0.5 | 1.5 | 2.0 | 50.0 |" in lines
+    assert "| frontier | 0.0 | 2.0 | 2.0 | 50.0 |" in lines
+    assert "| all | 0.5 | 3.5 | 4.0 | 50.0 |" in lines
+
+
 def test_summary_png_is_written(tmp_path: Path) -> None:
     path = tmp_path / "summary.png"
     write_summary_png(results(), path)
